@@ -1,0 +1,180 @@
+//! Human-readable diagnostics for model files: file, line, column, key, and
+//! the offending line with a caret under the value.
+
+use std::fmt;
+use std::ops::Range;
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// An error located in a source file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Diagnostic {
+    /// File as the user named it.
+    pub file: String,
+    /// 1-based line and column, when known.
+    pub location: Option<(usize, usize)>,
+    /// Key path of the offending value (`link[2].section.h`), when known.
+    pub key: Option<String>,
+    /// What is wrong and what was expected.
+    pub message: String,
+    /// The source line and the caret span (start column, width), when known.
+    snippet: Option<(String, usize, usize)>,
+}
+
+impl Diagnostic {
+    /// An error about a whole file (unreadable, say).
+    pub fn file(file: &str, message: impl Into<String>) -> Diagnostic {
+        Diagnostic {
+            file: file.to_owned(),
+            location: None,
+            key: None,
+            message: message.into(),
+            snippet: None,
+        }
+    }
+
+    /// An error at byte range `span` of `source`.
+    pub fn at(
+        file: &str,
+        source: &str,
+        span: Option<Range<usize>>,
+        key: Option<String>,
+        message: impl Into<String>,
+    ) -> Diagnostic {
+        let mut d = Diagnostic::file(file, message);
+        d.key = key;
+        if let Some(span) = span {
+            let start = span.start.min(source.len());
+            let line_start = source[..start].rfind('\n').map_or(0, |i| i + 1);
+            let line_end = source[start..]
+                .find('\n')
+                .map_or(source.len(), |i| start + i);
+            let line_no = source[..start].matches('\n').count() + 1;
+            let col = source[line_start..start].chars().count() + 1;
+            let text = source[line_start..line_end].trim_end_matches('\r').to_owned();
+            let end = span.end.clamp(start, line_end);
+            let width = source[start..end].chars().count().max(1);
+            d.location = Some((line_no, col));
+            d.snippet = Some((text, col, width));
+        }
+        d
+    }
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file)?;
+        if let Some((line, col)) = self.location {
+            write!(f, ":{line}:{col}")?;
+        }
+        write!(f, ": ")?;
+        if let Some(key) = &self.key {
+            write!(f, "`{key}`: ")?;
+        }
+        write!(f, "{}", self.message)?;
+        if let (Some((text, col, width)), Some((line, _))) = (&self.snippet, self.location) {
+            let gutter = line.to_string().len();
+            writeln!(f)?;
+            writeln!(f, "{:gutter$} |", "")?;
+            writeln!(f, "{line} | {text}")?;
+            write!(f, "{:gutter$} | {:pad$}{}", "", "", "^".repeat(*width), pad = col - 1)?;
+        }
+        Ok(())
+    }
+}
+
+/// One step of a key path: a table key or a 1-based array index.
+enum Step<'a> {
+    Key(&'a str),
+    Index(usize),
+}
+
+fn parse_path(path: &str) -> Vec<Step<'_>> {
+    let mut steps = Vec::new();
+    for part in path.split('.') {
+        let (key, mut rest) = part.split_at(part.find('[').unwrap_or(part.len()));
+        if !key.is_empty() {
+            steps.push(Step::Key(key));
+        }
+        while let Some(open) = rest.find('[') {
+            let Some(close) = rest[open..].find(']') else {
+                break;
+            };
+            if let Ok(k) = rest[open + 1..open + close].parse::<usize>() {
+                steps.push(Step::Index(k));
+            }
+            rest = &rest[open + close + 1..];
+        }
+    }
+    steps
+}
+
+/// The byte span of the value at `path` in the parsed document, or of the
+/// deepest enclosing value that exists (a missing key points at its table).
+pub fn span_of_path(doc: &Spanned<DeTable<'_>>, path: &str) -> Option<Range<usize>> {
+    let mut span: Option<Range<usize>> = None;
+    let mut table: Option<&DeTable<'_>> = Some(doc.get_ref());
+    let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
+    for step in parse_path(path) {
+        let next = match step {
+            Step::Key(key) => table
+                .and_then(|t| t.iter().find(|(k, _)| k.get_ref() == key))
+                .map(|(k, v)| (useful_span(k.span(), v.span()), v.get_ref())),
+            Step::Index(k) => array
+                .and_then(|a| a.get(k.checked_sub(1)?))
+                .map(|v| (v.span(), v.get_ref())),
+        };
+        let Some((s, value)) = next else { break };
+        span = Some(s);
+        table = value.as_table();
+        array = value.as_array().map(|a| a.as_ref());
+    }
+    span
+}
+
+/// Tables opened by a `[header]` have a span covering the header only; when a
+/// value's span is empty the key's is used.
+fn useful_span(key: Range<usize>, value: Range<usize>) -> Range<usize> {
+    if value.is_empty() { key } else { value }
+}
+
+/// The key path (`link[2].section.h`, indices from 1) of the innermost value
+/// whose key or value covers byte `offset`.
+pub fn path_at(doc: &Spanned<DeTable<'_>>, offset: usize) -> Option<String> {
+    let mut path = String::new();
+    descend_table(doc.get_ref(), offset, &mut path);
+    (!path.is_empty()).then_some(path)
+}
+
+fn descend_table(table: &DeTable<'_>, offset: usize, path: &mut String) {
+    for (k, v) in table.iter() {
+        if covers(&k.span(), offset) || covers(&v.span(), offset) {
+            if !path.is_empty() {
+                path.push('.');
+            }
+            path.push_str(k.get_ref());
+            descend(v.get_ref(), offset, path);
+            return;
+        }
+    }
+}
+
+fn descend(value: &DeValue<'_>, offset: usize, path: &mut String) {
+    match value {
+        DeValue::Table(t) => descend_table(t, offset, path),
+        DeValue::Array(a) => {
+            for (i, v) in a.iter().enumerate() {
+                if covers(&v.span(), offset) {
+                    path.push_str(&format!("[{}]", i + 1));
+                    descend(v.get_ref(), offset, path);
+                    return;
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
+fn covers(span: &Range<usize>, offset: usize) -> bool {
+    span.start <= offset && offset < span.end.max(span.start + 1)
+}

@@ -1,0 +1,51 @@
+//! Reading a model file: TOML → checked [`linkload::Model`], with every
+//! mistake reported at its file, line, column and key.
+
+mod convert;
+mod diag;
+mod raw;
+
+pub use diag::Diagnostic;
+
+use linkload::{Model, ModelError};
+use std::path::Path;
+use toml::de::DeTable;
+
+/// A model read from a file.
+#[derive(Debug)]
+pub struct LoadedModel {
+    /// The checked model.
+    pub model: Model,
+    /// The model's `name`, or the file stem.
+    pub name: String,
+}
+
+/// Reads, parses and checks the model file at `path`.
+pub fn load(path: &Path) -> Result<LoadedModel, Box<Diagnostic>> {
+    let shown = path.display().to_string();
+    let source = std::fs::read_to_string(path)
+        .map_err(|e| Box::new(Diagnostic::file(&shown, format!("cannot read the model file: {e}"))))?;
+    let base_dir = path.parent().unwrap_or(Path::new("."));
+    let fallback = path
+        .file_stem()
+        .map_or_else(|| "model".to_owned(), |s| s.to_string_lossy().into_owned());
+    parse(&source, &shown, base_dir, &fallback).map_err(Box::new)
+}
+
+/// Parses and checks model text; `shown` names the file in messages.
+pub fn parse(source: &str, shown: &str, base_dir: &Path, fallback_name: &str) -> Result<LoadedModel, Diagnostic> {
+    let doc = DeTable::parse(source).map_err(|e| {
+        Diagnostic::at(shown, source, e.span(), None, e.message().trim_end())
+    })?;
+    let raw: raw::RawModel = toml::from_str(source).map_err(|e| {
+        let key = e.span().and_then(|s| diag::path_at(&doc, s.start));
+        Diagnostic::at(shown, source, e.span(), key, e.message().trim_end())
+    })?;
+    let name = raw.name.clone().unwrap_or_else(|| fallback_name.to_owned());
+    let model = convert::to_model(raw, base_dir).map_err(|e: ModelError| {
+        let span = diag::span_of_path(&doc, &e.path);
+        let key = (!e.path.is_empty()).then(|| e.path.clone());
+        Diagnostic::at(shown, source, span, key, e.reason)
+    })?;
+    Ok(LoadedModel { model, name })
+}

@@ -1,0 +1,172 @@
+//! The model file as written: TOML tables deserialized as they are, before
+//! units are converted and values checked. Every table rejects unknown keys.
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// Format version this build reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawModel {
+    /// Format version of the file (`linkload = 1`).
+    pub linkload: u32,
+    pub name: Option<String>,
+    pub angle_unit: Option<AngleUnit>,
+    pub gravity: Option<[f64; 3]>,
+    pub cycle: RawCycle,
+    #[serde(default)]
+    pub materials: BTreeMap<String, RawMaterial>,
+    #[serde(default)]
+    pub link: Vec<RawLink>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum AngleUnit {
+    #[serde(alias = "radians", alias = "rad")]
+    Radian,
+    #[serde(alias = "degrees", alias = "deg")]
+    Degree,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCycle {
+    pub duration: f64,
+    pub steps: usize,
+    pub sections: usize,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMaterial {
+    pub preset: Option<String>,
+    pub density: Option<f64>,
+    pub specific_weight: Option<f64>,
+    pub youngs_modulus: Option<f64>,
+    pub shear_modulus: Option<f64>,
+    pub yield_strength: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawLink {
+    pub name: Option<String>,
+    pub joint: JointKind,
+    pub theta: Option<f64>,
+    pub d: Option<f64>,
+    pub a: f64,
+    pub alpha: f64,
+    pub limits: Option<RawLimits>,
+    pub motion: RawMotion,
+    pub centerline: RawCenterline,
+    pub section: RawSection,
+    pub area: Option<f64>,
+    pub material: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawLimits {
+    pub q: Option<[f64; 2]>,
+    pub qd: Option<f64>,
+    pub qdd: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCenterline {
+    pub start: [f64; 3],
+    pub end: [f64; 3],
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ShapeKind {
+    Rectangle,
+    HollowRectangle,
+    Circle,
+    Tube,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+pub enum AxisName {
+    #[serde(rename = "x", alias = "+x")]
+    X,
+    #[serde(rename = "y", alias = "+y")]
+    Y,
+    #[serde(rename = "z", alias = "+z")]
+    Z,
+    #[serde(rename = "-x")]
+    NegX,
+    #[serde(rename = "-y")]
+    NegY,
+    #[serde(rename = "-z")]
+    NegZ,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSection {
+    pub shape: ShapeKind,
+    pub h: Option<f64>,
+    pub b: Option<f64>,
+    pub t: Option<f64>,
+    pub d: Option<f64>,
+    pub v_axis: Option<AxisName>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum LawKind {
+    Fixed,
+    ConstantVelocity,
+    ConstantAcceleration,
+    Cubic,
+    Quintic,
+    Trapezoidal,
+    Harmonic,
+    Spline,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum SplineEndsName {
+    Natural,
+    Clamped,
+}
+
+/// One motion law; which keys apply depends on `law` and is checked when the
+/// law is built, so that a misplaced key is named precisely.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMotion {
+    pub law: LawKind,
+    pub q: Option<f64>,
+    pub q0: Option<f64>,
+    pub q1: Option<f64>,
+    pub v: Option<f64>,
+    pub v0: Option<f64>,
+    pub acc: Option<f64>,
+    pub t0: Option<f64>,
+    pub t1: Option<f64>,
+    pub v_max: Option<f64>,
+    pub a_max: Option<f64>,
+    pub mean: Option<f64>,
+    pub amplitude: Option<f64>,
+    pub frequency: Option<f64>,
+    pub phase: Option<f64>,
+    pub times: Option<Vec<f64>>,
+    pub values: Option<Vec<f64>>,
+    pub file: Option<String>,
+    pub ends: Option<SplineEndsName>,
+}

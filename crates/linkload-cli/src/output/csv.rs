@@ -1,0 +1,161 @@
+//! `kinematics.csv` and `loads.csv` (SPEC §6), streamed one sample at a time.
+
+use linkload::{Robot, Sample, section_s};
+use serde::Serialize;
+use std::io;
+
+/// Header of `kinematics.csv`.
+pub const KINEMATICS_HEADER: &str = "step,t,link,q,qd,qdd,ox,oy,oz,r11,r12,r13,r21,r22,r23,r31,r32,r33,wx,wy,wz,ex,ey,ez,vx,vy,vz,ax,ay,az";
+/// Header of `loads.csv`.
+pub const LOADS_HEADER: &str =
+    "step,t,link,section,s,x,y,z,fx,fy,fz,f_u,f_v,f_w,mx,my,mz,m_u,m_v,m_w";
+
+#[derive(Serialize)]
+struct KinematicsRow {
+    step: usize,
+    t: f64,
+    link: usize,
+    q: f64,
+    qd: f64,
+    qdd: f64,
+    origin: [f64; 3],
+    rotation_row_major: [f64; 9],
+    omega: [f64; 3],
+    epsilon: [f64; 3],
+    velocity: [f64; 3],
+    accel: [f64; 3],
+}
+
+#[derive(Serialize)]
+struct LoadsRow {
+    step: usize,
+    t: f64,
+    link: usize,
+    section: usize,
+    s: f64,
+    centroid_base: [f64; 3],
+    force_local: [f64; 3],
+    force_axes: [f64; 3],
+    moment_local: [f64; 3],
+    moment_axes: [f64; 3],
+}
+
+/// Streams `kinematics.csv`: one row per sample and link.
+pub struct KinematicsWriter<W: io::Write> {
+    out: ::csv::Writer<W>,
+}
+
+/// Streams `loads.csv`: one row per sample, link and section.
+pub struct LoadsWriter<W: io::Write> {
+    out: ::csv::Writer<W>,
+    sections: usize,
+}
+
+fn writer<W: io::Write>(mut inner: W, header: &str) -> io::Result<::csv::Writer<W>> {
+    writeln!(inner, "{header}")?;
+    Ok(::csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(inner))
+}
+
+fn csv_error(e: ::csv::Error) -> io::Error {
+    match e.into_kind() {
+        ::csv::ErrorKind::Io(e) => e,
+        other => io::Error::other(format!("{other:?}")),
+    }
+}
+
+impl<W: io::Write> KinematicsWriter<W> {
+    /// Writes the header to `inner`.
+    pub fn new(inner: W) -> io::Result<Self> {
+        Ok(KinematicsWriter {
+            out: writer(inner, KINEMATICS_HEADER)?,
+        })
+    }
+
+    /// Writes the rows of one sample.
+    pub fn write(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        let ws = sample.workspace;
+        for (i, (frame, joint)) in ws.frames.iter().zip(&ws.joints).enumerate() {
+            let r = &frame.rotation_base;
+            let row = KinematicsRow {
+                step: sample.step,
+                t: sample.t,
+                link: i + 1,
+                q: joint.q,
+                qd: joint.qd,
+                qdd: joint.qdd,
+                origin: frame.origin_base.into(),
+                rotation_row_major: [
+                    r[(0, 0)],
+                    r[(0, 1)],
+                    r[(0, 2)],
+                    r[(1, 0)],
+                    r[(1, 1)],
+                    r[(1, 2)],
+                    r[(2, 0)],
+                    r[(2, 1)],
+                    r[(2, 2)],
+                ],
+                omega: frame.omega_base.into(),
+                epsilon: frame.epsilon_base.into(),
+                velocity: frame.velocity_base.into(),
+                accel: frame.accel_base.into(),
+            };
+            self.out.serialize(&row).map_err(csv_error)?;
+        }
+        Ok(())
+    }
+
+    /// Flushes and returns the inner writer.
+    pub fn finish(self) -> io::Result<W> {
+        self.out.into_inner().map_err(|e| e.into_error())
+    }
+}
+
+impl<W: io::Write> LoadsWriter<W> {
+    /// Writes the header to `inner`; `sections` per link.
+    pub fn new(inner: W, sections: usize) -> io::Result<Self> {
+        Ok(LoadsWriter {
+            out: writer(inner, LOADS_HEADER)?,
+            sections,
+        })
+    }
+
+    /// Writes the rows of one sample.
+    pub fn write(&mut self, robot: &Robot, sample: &Sample<'_>) -> io::Result<()> {
+        let ws = sample.workspace;
+        for (i, ((loads, frame), (link, props))) in ws
+            .loads
+            .iter()
+            .zip(&ws.frames)
+            .zip(robot.links().iter().zip(robot.props()))
+            .enumerate()
+        {
+            for j in 0..self.sections {
+                let s = section_s(props.length, self.sections, j);
+                let row = LoadsRow {
+                    step: sample.step,
+                    t: sample.t,
+                    link: i + 1,
+                    section: j,
+                    s,
+                    centroid_base: frame
+                        .point_position(&props.centerline_point(&link.body, s))
+                        .into(),
+                    force_local: loads.force_local(s).into(),
+                    force_axes: loads.force_axes(s).into(),
+                    moment_local: loads.moment_local.into(),
+                    moment_axes: loads.moment_axes.into(),
+                };
+                self.out.serialize(&row).map_err(csv_error)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Flushes and returns the inner writer.
+    pub fn finish(self) -> io::Result<W> {
+        self.out.into_inner().map_err(|e| e.into_error())
+    }
+}

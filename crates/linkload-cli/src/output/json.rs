@@ -1,0 +1,217 @@
+//! `summary.json`: the model overview, the cycle, the extremes of every load
+//! component of every link with where and when, and the warnings.
+
+use linkload::{CycleSummary, Extreme, LoadComponent, Model, Shape, Warning};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::io;
+
+#[derive(Serialize)]
+struct Summary<'a> {
+    linkload_version: &'a str,
+    model: ModelOverview,
+    cycle: CycleInfo,
+    loads: Vec<LinkExtremes>,
+    warnings: Vec<String>,
+}
+
+/// The model as the summary and `check` describe it.
+#[derive(Serialize)]
+pub struct ModelOverview {
+    name: String,
+    convention: &'static str,
+    gravity: [f64; 3],
+    total_mass: f64,
+    links: Vec<LinkOverview>,
+}
+
+#[derive(Serialize)]
+struct LinkOverview {
+    link: usize,
+    name: String,
+    joint: &'static str,
+    dh: Dh,
+    length: f64,
+    section: SectionInfo,
+    area: f64,
+    shape_area: f64,
+    material: String,
+    density: f64,
+    mass_per_length: f64,
+    mass: f64,
+    axes: Axes,
+}
+
+#[derive(Serialize)]
+struct Dh {
+    theta: f64,
+    d: f64,
+    a: f64,
+    alpha: f64,
+}
+
+#[derive(Serialize)]
+struct SectionInfo {
+    shape: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    h: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    b: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    d: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    t: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct Axes {
+    u: [f64; 3],
+    v: [f64; 3],
+    w: [f64; 3],
+}
+
+#[derive(Serialize)]
+struct CycleInfo {
+    duration: f64,
+    steps: usize,
+    positions: usize,
+    sections: usize,
+}
+
+#[derive(Serialize)]
+struct LinkExtremes {
+    link: usize,
+    #[serde(flatten)]
+    components: BTreeMap<&'static str, RangeOut>,
+}
+
+#[derive(Serialize)]
+struct RangeOut {
+    unit: &'static str,
+    min: ExtremeOut,
+    max: ExtremeOut,
+}
+
+#[derive(Serialize)]
+struct ExtremeOut {
+    value: f64,
+    s: f64,
+    t: f64,
+    step: usize,
+    section: usize,
+}
+
+impl From<&Extreme> for ExtremeOut {
+    fn from(e: &Extreme) -> Self {
+        ExtremeOut {
+            value: e.value,
+            s: e.s,
+            t: e.t,
+            step: e.step,
+            section: e.section,
+        }
+    }
+}
+
+fn section_info(shape: &Shape) -> SectionInfo {
+    let mut info = SectionInfo {
+        shape: shape.name(),
+        h: None,
+        b: None,
+        d: None,
+        t: None,
+    };
+    match *shape {
+        Shape::Rectangle { h, b } => (info.h, info.b) = (Some(h), Some(b)),
+        Shape::HollowRectangle { h, b, t } => (info.h, info.b, info.t) = (Some(h), Some(b), Some(t)),
+        Shape::Circle { d } => info.d = Some(d),
+        Shape::Tube { d, t } => (info.d, info.t) = (Some(d), Some(t)),
+    }
+    info
+}
+
+/// The overview of `model` named `name`.
+pub fn overview(model: &Model, name: &str) -> ModelOverview {
+    let robot = model.robot();
+    let links = robot
+        .links()
+        .iter()
+        .zip(robot.props())
+        .enumerate()
+        .map(|(i, (link, p))| LinkOverview {
+            link: i + 1,
+            name: link.name.clone(),
+            joint: link.joint.kind.name(),
+            dh: Dh {
+                theta: link.joint.dh.theta,
+                d: link.joint.dh.d,
+                a: link.joint.dh.a,
+                alpha: link.joint.dh.alpha,
+            },
+            length: p.length,
+            section: section_info(&link.body.shape),
+            area: p.area,
+            shape_area: p.shape_area,
+            material: link.body.material.name.clone(),
+            density: p.density,
+            mass_per_length: p.mass_per_length,
+            mass: p.mass,
+            axes: Axes {
+                u: p.axes.u.into(),
+                v: p.axes.v.into(),
+                w: p.axes.w.into(),
+            },
+        })
+        .collect();
+    ModelOverview {
+        name: name.to_owned(),
+        convention: "standard_dh",
+        gravity: robot.gravity().into(),
+        total_mass: robot.total_mass(),
+        links,
+    }
+}
+
+/// Writes `summary.json` for a finished cycle.
+pub fn write_summary(
+    out: impl io::Write,
+    model: &Model,
+    name: &str,
+    summary: &CycleSummary,
+) -> io::Result<()> {
+    let cycle = model.cycle();
+    let loads = (0..summary.envelope.links())
+        .map(|i| LinkExtremes {
+            link: i + 1,
+            components: LoadComponent::ALL
+                .iter()
+                .map(|&c| {
+                    let r = summary.envelope.range(i, c);
+                    (
+                        c.key(),
+                        RangeOut {
+                            unit: c.unit(),
+                            min: (&r.min).into(),
+                            max: (&r.max).into(),
+                        },
+                    )
+                })
+                .collect(),
+        })
+        .collect();
+    let doc = Summary {
+        linkload_version: env!("CARGO_PKG_VERSION"),
+        model: overview(model, name),
+        cycle: CycleInfo {
+            duration: cycle.duration,
+            steps: cycle.steps,
+            positions: cycle.positions(),
+            sections: cycle.sections,
+        },
+        loads,
+        warnings: summary.warnings.iter().map(Warning::to_string).collect(),
+    };
+    let mut out = out;
+    serde_json::to_writer_pretty(&mut out, &doc).map_err(io::Error::other)?;
+    writeln!(out)
+}

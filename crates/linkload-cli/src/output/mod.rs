@@ -1,0 +1,7 @@
+//! Writers of the run's outputs. Each takes an `impl io::Write`; only
+//! [`files`] touches the file system.
+
+pub mod csv;
+pub mod files;
+pub mod json;
+pub mod table;

@@ -1,0 +1,195 @@
+//! The human-readable tables printed by `check` and `run`.
+
+use linkload::{CycleSummary, JointType, LoadComponent, Model, Shape, Vec3, Warning};
+use std::fmt::Write as _;
+use std::io;
+
+/// A number in at most `digits` significant digits, without trailing zeros.
+pub fn num(x: f64, digits: usize) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let magnitude = x.abs().log10().floor() as i64;
+    if !(-4..=9).contains(&magnitude) {
+        return format!("{:.*e}", digits.saturating_sub(1), x);
+    }
+    let decimals = (digits as i64 - 1 - magnitude).max(0) as usize;
+    let s = format!("{x:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        s
+    };
+    if s == "-0" { "0".into() } else { s }
+}
+
+fn vector(v: &Vec3) -> String {
+    format!("({}, {}, {})", num(v.x, 4), num(v.y, 4), num(v.z, 4))
+}
+
+fn section(shape: &Shape) -> String {
+    let n = |x| num(x, 4);
+    match *shape {
+        Shape::Rectangle { h, b } => format!("rectangle h {} × b {}", n(h), n(b)),
+        Shape::HollowRectangle { h, b, t } => {
+            format!("hollow_rectangle h {} × b {}, t {}", n(h), n(b), n(t))
+        }
+        Shape::Circle { d } => format!("circle d {}", n(d)),
+        Shape::Tube { d, t } => format!("tube d {}, t {}", n(d), n(t)),
+    }
+}
+
+/// The model overview printed by `check` (and at the top of `run`).
+pub fn overview(out: &mut impl io::Write, model: &Model, name: &str, file: &str) -> io::Result<()> {
+    let robot = model.robot();
+    let cycle = model.cycle();
+    let g = robot.gravity();
+    let mut s = String::new();
+    let _ = writeln!(s, "model {name} ({file})");
+    let _ = writeln!(
+        s,
+        "standard DH, {} joints; gravity {} m/s²; cycle T = {} s in K = {} steps ({} positions), N = {} sections per link",
+        robot.dof(),
+        vector(&g),
+        num(cycle.duration, 6),
+        cycle.steps,
+        cycle.positions(),
+        cycle.sections
+    );
+    let _ = writeln!(s, "\nDH table (standard: A_i = Rz(θ) Tz(d) Tx(a) Rx(α))");
+    let _ = writeln!(
+        s,
+        "  {:>2}  {:<9}  {:>16}  {:>16}  {:>10}  {:>10}",
+        "i", "joint", "θ [rad]", "d [m]", "a [m]", "α [rad]"
+    );
+    for (i, link) in robot.links().iter().enumerate() {
+        let dh = &link.joint.dh;
+        let var = |offset: f64| {
+            if offset == 0.0 {
+                format!("q{}", i + 1)
+            } else {
+                format!("q{} {} {}", i + 1, if offset < 0.0 { "-" } else { "+" }, num(offset.abs(), 6))
+            }
+        };
+        let (theta, d) = match link.joint.kind {
+            JointType::Revolute => (var(dh.theta), num(dh.d, 6)),
+            JointType::Prismatic => (num(dh.theta, 6), var(dh.d)),
+        };
+        let _ = writeln!(
+            s,
+            "  {:>2}  {:<9}  {:>16}  {:>16}  {:>10}  {:>10}",
+            i + 1,
+            link.joint.kind.name(),
+            theta,
+            d,
+            num(dh.a, 6),
+            num(dh.alpha, 6)
+        );
+    }
+    let _ = writeln!(s, "\nLinks");
+    let _ = writeln!(
+        s,
+        "  {:>2}  {:<12}  {:>8}  {:<30}  {:>10}  {:>9}  {:>9}  material",
+        "i", "name", "L [m]", "section [m]", "area [m²]", "μ [kg/m]", "mass [kg]"
+    );
+    for (i, (link, p)) in robot.links().iter().zip(robot.props()).enumerate() {
+        let area = if link.body.area_override.is_some() {
+            format!("{}*", num(p.area, 5))
+        } else {
+            num(p.area, 5)
+        };
+        let _ = writeln!(
+            s,
+            "  {:>2}  {:<12}  {:>8}  {:<30}  {:>10}  {:>9}  {:>9}  {}",
+            i + 1,
+            link.name,
+            num(p.length, 6),
+            section(&link.body.shape),
+            area,
+            num(p.mass_per_length, 5),
+            num(p.mass, 5),
+            link.body.material.name
+        );
+    }
+    if robot.links().iter().any(|l| l.body.area_override.is_some()) {
+        let _ = writeln!(s, "  * area override: the mass uses it, the slice inertia uses the shape");
+    }
+    let _ = writeln!(s, "  total mass of the links: {} kg", num(robot.total_mass(), 6));
+    let _ = writeln!(s, "\nSection axes in frame i (u along the centerline, v and w principal)");
+    let _ = writeln!(s, "  {:>2}  {:<22}  {:<22}  {:<22}", "i", "u", "v", "w");
+    for (i, p) in robot.props().iter().enumerate() {
+        let a = &p.axes;
+        let _ = writeln!(
+            s,
+            "  {:>2}  {:<22}  {:<22}  {:<22}",
+            i + 1,
+            vector(&a.u),
+            vector(&a.v),
+            vector(&a.w)
+        );
+    }
+    let _ = writeln!(s, "\nMotion");
+    for (i, law) in model.motion().iter().enumerate() {
+        let _ = writeln!(s, "  {:>2}  {}", i + 1, law.name());
+    }
+    out.write_all(s.as_bytes())
+}
+
+/// The warnings list (nothing when there are none).
+pub fn warnings(out: &mut impl io::Write, warnings: &[Warning]) -> io::Result<()> {
+    if warnings.is_empty() {
+        return Ok(());
+    }
+    writeln!(out, "\nWarnings")?;
+    for w in warnings {
+        writeln!(out, "  - {w}")?;
+    }
+    Ok(())
+}
+
+/// The per-link table of load extremes printed by `run`.
+pub fn extremes(out: &mut impl io::Write, model: &Model, summary: &CycleSummary) -> io::Result<()> {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\nExtremes of the distributed loads over the cycle (s from the centerline start, t the instant)"
+    );
+    for (i, (link, p)) in model.robot().links().iter().zip(model.robot().props()).enumerate() {
+        let _ = writeln!(s, "\nlink {} ({}), L = {} m", i + 1, link.name, num(p.length, 6));
+        let _ = writeln!(
+            s,
+            "  {:<13}  {:>12}  {:>7}  {:>7}    {:>12}  {:>7}  {:>7}",
+            "load", "min", "s [m]", "t [s]", "max", "s [m]", "t [s]"
+        );
+        for c in LoadComponent::ALL {
+            let r = summary.envelope.range(i, c);
+            let _ = writeln!(
+                s,
+                "  {:<13}  {:>12}  {:>7}  {:>7}    {:>12}  {:>7}  {:>7}",
+                format!("{c} [{}]", c.unit()),
+                num(r.min.value, 6),
+                num(r.min.s, 4),
+                num(r.min.t, 4),
+                num(r.max.value, 6),
+                num(r.max.s, 4),
+                num(r.max.t, 4)
+            );
+        }
+    }
+    out.write_all(s.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::num;
+
+    #[test]
+    fn numbers_are_short_and_exact_enough() {
+        assert_eq!(num(0.0, 6), "0");
+        assert_eq!(num(0.85, 6), "0.85");
+        assert_eq!(num(-936.0, 6), "-936");
+        assert_eq!(num(1.5707963267948966, 6), "1.5708");
+        assert_eq!(num(-1e-17, 6), "-1.00000e-17");
+        assert_eq!(num(123456.789, 6), "123457");
+    }
+}

@@ -1,0 +1,232 @@
+//! The working cycle: a robot with a motion law per joint, sampled at
+//! `t_k = k·T/K`, and the driver that evaluates every sample.
+
+use crate::envelope::LoadEnvelope;
+use crate::error::{ModelError, positive};
+use crate::kinematics::{Workspace, kinematics};
+use crate::loads::distributed_loads;
+use crate::model::{Robot, Warning};
+use crate::motion::MotionLaw;
+
+/// Sampling of the cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cycle {
+    /// Duration T, s.
+    pub duration: f64,
+    /// Number of steps K; positions are k = 0..=K.
+    pub steps: usize,
+    /// Sections per link N ≥ 2, evenly spaced from the centerline start to its
+    /// end, both included.
+    pub sections: usize,
+}
+
+impl Cycle {
+    /// Checks the sampling. Paths are `cycle.duration`, `cycle.steps`,
+    /// `cycle.sections`.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        positive("cycle.duration", self.duration, "s")?;
+        if self.steps < 1 {
+            return Err(ModelError::new(
+                "cycle.steps",
+                "a cycle needs at least 1 step (2 positions)",
+            ));
+        }
+        if self.sections < 2 {
+            return Err(ModelError::new(
+                "cycle.sections",
+                format!(
+                    "a link needs at least 2 sections (its two ends), got {}",
+                    self.sections
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Instant of step k, `t_k = k·T/K`, s.
+    pub fn time(&self, step: usize) -> f64 {
+        if step == self.steps {
+            self.duration
+        } else {
+            self.duration * step as f64 / self.steps as f64
+        }
+    }
+
+    /// Number of positions, K + 1.
+    pub fn positions(&self) -> usize {
+        self.steps + 1
+    }
+}
+
+/// A complete analysis case: the robot, one motion law per joint and the
+/// cycle's sampling.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    robot: Robot,
+    motion: Vec<MotionLaw>,
+    cycle: Cycle,
+}
+
+impl Model {
+    /// Checks that there is one law per joint and that the sampling is valid.
+    ///
+    /// # Errors
+    /// `link[i].motion` when a joint has no law or there are too many;
+    /// `cycle.*` for an invalid sampling.
+    pub fn new(robot: Robot, motion: Vec<MotionLaw>, cycle: Cycle) -> Result<Model, ModelError> {
+        if motion.len() != robot.dof() {
+            let first_missing = motion.len().min(robot.dof()) + 1;
+            return Err(ModelError::new(
+                format!("link[{first_missing}].motion"),
+                format!(
+                    "{} joints need {} motion laws, got {}",
+                    robot.dof(),
+                    robot.dof(),
+                    motion.len()
+                ),
+            ));
+        }
+        cycle.validate()?;
+        Ok(Model {
+            robot,
+            motion,
+            cycle,
+        })
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    /// The motion law of each joint (index 0 is joint 1).
+    pub fn motion(&self) -> &[MotionLaw] {
+        &self.motion
+    }
+
+    /// The sampling.
+    pub fn cycle(&self) -> &Cycle {
+        &self.cycle
+    }
+
+    /// The same case with another sampling.
+    ///
+    /// # Errors
+    /// As [`Cycle::validate`].
+    pub fn with_cycle(mut self, cycle: Cycle) -> Result<Model, ModelError> {
+        cycle.validate()?;
+        self.cycle = cycle;
+        Ok(self)
+    }
+
+    /// Evaluates the instant `t` (s): joint states, kinematics and
+    /// distributed loads, into `ws`. Allocates nothing.
+    pub fn evaluate(&self, ws: &mut Workspace, t: f64) {
+        for (state, law) in ws.joints.iter_mut().zip(&self.motion) {
+            *state = law.eval(t);
+        }
+        kinematics(&self.robot, ws);
+        distributed_loads(&self.robot, ws);
+    }
+}
+
+/// One evaluated position of the cycle, handed to the caller of [`run_cycle`].
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// Step k (from 0).
+    pub step: usize,
+    /// Instant t_k, s.
+    pub t: f64,
+    /// Joint states, frames and loads at t_k.
+    pub workspace: &'a Workspace,
+}
+
+/// What a whole cycle leaves besides its per-sample data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CycleSummary {
+    /// Extremes of the distributed loads.
+    pub envelope: LoadEnvelope,
+    /// The robot's warnings, then the joint limits passed during the cycle.
+    pub warnings: Vec<Warning>,
+}
+
+/// Evaluates every position k = 0..=K in order, hands each to `on_sample`
+/// (which may stream it to a writer), and returns the envelope and warnings.
+///
+/// # Errors
+/// The first error `on_sample` returns; the cycle stops there.
+pub fn run_cycle<E>(
+    model: &Model,
+    mut on_sample: impl FnMut(&Sample<'_>) -> Result<(), E>,
+) -> Result<CycleSummary, E> {
+    let robot = &model.robot;
+    let mut ws = Workspace::new(robot);
+    let mut envelope = LoadEnvelope::new(robot.dof());
+    let mut limits = LimitMonitor::new(robot);
+    for step in 0..model.cycle.positions() {
+        let t = model.cycle.time(step);
+        model.evaluate(&mut ws, t);
+        envelope.update(robot, &ws.loads, model.cycle.sections, step, t);
+        limits.update(robot, &ws, t);
+        on_sample(&Sample {
+            step,
+            t,
+            workspace: &ws,
+        })?;
+    }
+    let mut warnings = robot.warnings().to_vec();
+    warnings.extend(limits.into_warnings());
+    Ok(CycleSummary { envelope, warnings })
+}
+
+/// The worst passing of each limit of each joint.
+struct LimitMonitor {
+    // Per joint and quantity (q, qd, qdd): (amount past the bound, value, bound, t).
+    worst: Vec<[Option<(f64, f64, f64, f64)>; 3]>,
+}
+
+impl LimitMonitor {
+    fn new(robot: &Robot) -> LimitMonitor {
+        LimitMonitor {
+            worst: vec![[None; 3]; robot.dof()],
+        }
+    }
+
+    fn update(&mut self, robot: &Robot, ws: &Workspace, t: f64) {
+        for ((worst, link), state) in self.worst.iter_mut().zip(robot.links()).zip(&ws.joints) {
+            let limits = &link.joint.limits;
+            let mut check = |slot: usize, value: f64, bound: f64, past: f64| {
+                if past > 0.0 && worst[slot].is_none_or(|w| past > w.0) {
+                    worst[slot] = Some((past, value, bound, t));
+                }
+            };
+            if let Some((lo, hi)) = limits.q {
+                check(0, state.q, lo, lo - state.q);
+                check(0, state.q, hi, state.q - hi);
+            }
+            if let Some(v) = limits.qd {
+                check(1, state.qd, v, state.qd.abs() - v);
+            }
+            if let Some(a) = limits.qdd {
+                check(2, state.qdd, a, state.qdd.abs() - a);
+            }
+        }
+    }
+
+    fn into_warnings(self) -> impl Iterator<Item = Warning> {
+        self.worst.into_iter().enumerate().flat_map(|(i, slots)| {
+            slots
+                .into_iter()
+                .zip(["q", "qd", "qdd"])
+                .filter_map(move |(slot, quantity)| {
+                    slot.map(|(_, value, bound, t)| Warning::JointLimit {
+                        joint: i + 1,
+                        quantity,
+                        value,
+                        bound,
+                        t,
+                    })
+                })
+        })
+    }
+}

@@ -1,0 +1,26 @@
+#![doc = include_str!("../../../README.md")]
+
+pub mod cycle;
+pub mod envelope;
+mod error;
+pub mod kinematics;
+pub mod loads;
+pub mod model;
+pub mod motion;
+
+/// A 3-vector of f64 (positions in m, velocities, forces, …; the unit is
+/// given where it is used).
+pub type Vec3 = nalgebra::Vector3<f64>;
+/// A 3×3 matrix of f64 (rotations, inertia tensors).
+pub type Mat3 = nalgebra::Matrix3<f64>;
+
+pub use cycle::{Cycle, CycleSummary, Model, Sample, run_cycle};
+pub use envelope::{Extreme, LoadComponent, LoadEnvelope, Range};
+pub use error::ModelError;
+pub use kinematics::{FrameState, Workspace, forward_kinematics, kinematics};
+pub use loads::{LinkLoads, distributed_loads, link_loads, section_s};
+pub use model::{
+    Body, Dh, Joint, JointLimits, JointType, Link, LinkProps, MassDensity, Material, Robot,
+    SectionAxes, Shape, VAxis, Warning,
+};
+pub use motion::{JointState, MotionLaw, SplineEnds};

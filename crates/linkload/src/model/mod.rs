@@ -1,0 +1,514 @@
+//! The manipulator: joints with their DH constants, link bodies with their
+//! sections and materials, gravity. A [`Robot`] is validated once, at
+//! construction, and never changes afterwards; everything derived from it
+//! (section axes, mass per length, slice inertia) is computed then.
+
+mod material;
+mod section;
+
+pub use material::{MassDensity, Material, PRESETS, Preset};
+pub use section::Shape;
+
+use crate::error::{ModelError, finite, finite_vector, positive};
+use crate::{Mat3, Vec3};
+use std::fmt;
+
+/// The kind of a kinematic pair.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointType {
+    /// Rotation about z_{i−1}: θ_i = q_i + θ-offset.
+    Revolute,
+    /// Translation along z_{i−1}: d_i = q_i + d-offset.
+    Prismatic,
+}
+
+impl JointType {
+    /// The name as written in model files.
+    pub fn name(self) -> &'static str {
+        match self {
+            JointType::Revolute => "revolute",
+            JointType::Prismatic => "prismatic",
+        }
+    }
+
+    /// Unit of the generalized coordinate: `rad` or `m`.
+    pub fn unit(self) -> &'static str {
+        match self {
+            JointType::Revolute => "rad",
+            JointType::Prismatic => "m",
+        }
+    }
+}
+
+/// Standard Denavit–Hartenberg constants of one joint (SPEC §2, paper eq. 1):
+/// `A_i = Rot_z(θ) · Trans_z(d) · Trans_x(a) · Rot_x(α)`.
+///
+/// For a revolute joint `theta` is the offset added to q; for a prismatic
+/// joint `d` is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dh {
+    /// θ, rad: constant (prismatic) or offset added to q (revolute).
+    pub theta: f64,
+    /// d, m: constant (revolute) or offset added to q (prismatic).
+    pub d: f64,
+    /// a, m.
+    pub a: f64,
+    /// α, rad.
+    pub alpha: f64,
+}
+
+/// Optional bounds on a joint's motion. Exceeding one is a warning, not an error.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointLimits {
+    /// Range of q, `(min, max)`, rad or m.
+    pub q: Option<(f64, f64)>,
+    /// Largest |q̇|, rad/s or m/s.
+    pub qd: Option<f64>,
+    /// Largest |q̈|, rad/s² or m/s².
+    pub qdd: Option<f64>,
+}
+
+/// One joint: its type, DH constants and limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Joint {
+    /// Revolute or prismatic.
+    pub kind: JointType,
+    /// DH constants (with the offset of the joint variable).
+    pub dh: Dh,
+    /// Optional limits.
+    pub limits: JointLimits,
+}
+
+/// How the section's v axis is chosen (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum VAxis {
+    /// The frame's y axis made perpendicular to u; the frame's z axis when u is
+    /// along y.
+    #[default]
+    Default,
+    /// The given direction in frame i (a signed frame axis in model files),
+    /// made perpendicular to u.
+    Frame(Vec3),
+}
+
+/// The physical body of link i: a straight prismatic bar rigidly attached to
+/// DH frame i.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    /// Centerline start in frame i, m (arclength s = 0).
+    pub start: Vec3,
+    /// Centerline end in frame i, m (s = L).
+    pub end: Vec3,
+    /// Cross-section shape, in section axes.
+    pub shape: Shape,
+    /// Choice of the v axis.
+    pub v_axis: VAxis,
+    /// Area used for the mass instead of the shape's, m² (the paper does this).
+    pub area_override: Option<f64>,
+    /// Material.
+    pub material: Material,
+}
+
+/// Link i with the joint i that moves it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Link {
+    /// Name for reports.
+    pub name: String,
+    /// Joint i (between link i−1 and link i).
+    pub joint: Joint,
+    /// Body of link i.
+    pub body: Body,
+}
+
+/// Unit vectors of a link's section axes, in frame i.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionAxes {
+    /// Longitudinal axis, from centerline start to end.
+    pub u: Vec3,
+    /// "Vertical" principal axis of the section.
+    pub v: Vec3,
+    /// "Horizontal" principal axis, `w = u × v`.
+    pub w: Vec3,
+}
+
+impl SectionAxes {
+    /// Components of a frame-i vector along (u, v, w).
+    pub fn components(&self, x: &Vec3) -> Vec3 {
+        Vec3::new(x.dot(&self.u), x.dot(&self.v), x.dot(&self.w))
+    }
+}
+
+/// Quantities derived from a link's data at validation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkProps {
+    /// Centerline length L, m.
+    pub length: f64,
+    /// Section axes in frame i.
+    pub axes: SectionAxes,
+    /// Area used for the mass (the override if given), m².
+    pub area: f64,
+    /// Area of the shape, m².
+    pub shape_area: f64,
+    /// Density used, kg/m³.
+    pub density: f64,
+    /// Mass per unit length μ, kg/m.
+    pub mass_per_length: f64,
+    /// Mass of the bar, μ L, kg.
+    pub mass: f64,
+    /// Slice inertia per unit length `(J_u, J_v, J_w)` about the section axes,
+    /// kg·m (SPEC §4).
+    pub slice_inertia_axes: Vec3,
+    /// The same tensor in frame i, kg·m.
+    pub slice_inertia_local: Mat3,
+    /// cos α and sin α of the joint's DH constant, for the kinematics.
+    pub(crate) cos_alpha: f64,
+    pub(crate) sin_alpha: f64,
+}
+
+impl LinkProps {
+    /// Centerline point at arclength `s` (m) in frame i.
+    pub fn centerline_point(&self, body: &Body, s: f64) -> Vec3 {
+        body.start + self.axes.u * s
+    }
+}
+
+/// Something worth a designer's attention that does not stop the analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Warning {
+    /// The area override differs from the shape's area by more than 1 %.
+    AreaOverride {
+        /// Link number (from 1).
+        link: usize,
+        /// The override, m².
+        given: f64,
+        /// The shape's area, m².
+        shape_area: f64,
+    },
+    /// A joint went past one of its limits during the cycle.
+    JointLimit {
+        /// Joint number (from 1).
+        joint: usize,
+        /// `q`, `qd` or `qdd`.
+        quantity: &'static str,
+        /// The worst value reached, in the joint's SI unit.
+        value: f64,
+        /// The bound it passed.
+        bound: f64,
+        /// Instant of the worst value, s.
+        t: f64,
+    },
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Warning::AreaOverride {
+                link,
+                given,
+                shape_area,
+            } => write!(
+                f,
+                "link {link}: area override {given} m² differs from the section's own area \
+                 {shape_area:.6} m² by {:.1} %; the mass uses the override, the slice inertia \
+                 the shape",
+                100.0 * (given - shape_area) / shape_area
+            ),
+            Warning::JointLimit {
+                joint,
+                quantity,
+                value,
+                bound,
+                t,
+            } => write!(
+                f,
+                "joint {joint}: {quantity} reaches {value:.6} at t = {t:.6} s, past its limit {bound}"
+            ),
+        }
+    }
+}
+
+/// A validated serial manipulator. Immutable; algorithms take it by reference
+/// together with a [`crate::Workspace`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Robot {
+    gravity: Vec3,
+    links: Vec<Link>,
+    props: Vec<LinkProps>,
+    warnings: Vec<Warning>,
+}
+
+/// Relative difference past which an area override draws a warning.
+pub const AREA_OVERRIDE_TOLERANCE: f64 = 0.01;
+
+/// Shortest centerline accepted, m: anything shorter is a zero-length link.
+pub const MIN_LINK_LENGTH: f64 = 1e-9;
+
+impl Robot {
+    /// Validates the links and derives their properties.
+    ///
+    /// `gravity` is the gravitational acceleration in the base frame, m/s²
+    /// (usually `(0, 0, −9.81)`).
+    ///
+    /// # Errors
+    /// A [`ModelError`] naming the first value that cannot be physical:
+    /// non-finite numbers, non-positive sizes, a zero-length centerline, a
+    /// v axis along the centerline, empty joint ranges, a specific weight
+    /// without gravity.
+    pub fn new(gravity: Vec3, links: Vec<Link>) -> Result<Robot, ModelError> {
+        finite_vector("gravity", &gravity, "m/s²")?;
+        if links.is_empty() {
+            return Err(ModelError::new("link", "a manipulator needs at least one link"));
+        }
+        let g = gravity.norm();
+        let mut props = Vec::with_capacity(links.len());
+        let mut warnings = Vec::new();
+        for (k, link) in links.iter().enumerate() {
+            let number = k + 1;
+            let prefix = format!("link[{number}]");
+            validate_joint(&link.joint).map_err(|e| e.within(&prefix))?;
+            let p = derive_props(&link.body, g).map_err(|e| e.within(&prefix))?;
+            let (sin_alpha, cos_alpha) = link.joint.dh.alpha.sin_cos();
+            if let Some(given) = link.body.area_override
+                && ((given - p.shape_area) / p.shape_area).abs() > AREA_OVERRIDE_TOLERANCE
+            {
+                warnings.push(Warning::AreaOverride {
+                    link: number,
+                    given,
+                    shape_area: p.shape_area,
+                });
+            }
+            props.push(LinkProps {
+                cos_alpha,
+                sin_alpha,
+                ..p
+            });
+        }
+        Ok(Robot {
+            gravity,
+            links,
+            props,
+            warnings,
+        })
+    }
+
+    /// Number of joints (and links), n.
+    pub fn dof(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Gravitational acceleration in the base frame, m/s².
+    pub fn gravity(&self) -> Vec3 {
+        self.gravity
+    }
+
+    /// The links, in order from the base (index 0 is link 1).
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// Derived properties of each link (index 0 is link 1).
+    pub fn props(&self) -> &[LinkProps] {
+        &self.props
+    }
+
+    /// Warnings found at validation (area overrides).
+    pub fn warnings(&self) -> &[Warning] {
+        &self.warnings
+    }
+
+    /// Total mass of the link bodies, kg.
+    pub fn total_mass(&self) -> f64 {
+        self.props.iter().map(|p| p.mass).sum()
+    }
+}
+
+fn validate_joint(joint: &Joint) -> Result<(), ModelError> {
+    let dh = &joint.dh;
+    finite("theta", dh.theta, "rad")?;
+    finite("d", dh.d, "m")?;
+    finite("a", dh.a, "m")?;
+    finite("alpha", dh.alpha, "rad")?;
+    let unit = joint.kind.unit();
+    if let Some((lo, hi)) = joint.limits.q {
+        finite("limits.q[0]", lo, unit)?;
+        finite("limits.q[1]", hi, unit)?;
+        if lo >= hi {
+            return Err(ModelError::new(
+                "limits.q",
+                format!("the range must be [min, max] with min < max, got [{lo}, {hi}]"),
+            ));
+        }
+    }
+    if let Some(v) = joint.limits.qd {
+        positive("limits.qd", v, &format!("{unit}/s"))?;
+    }
+    if let Some(a) = joint.limits.qdd {
+        positive("limits.qdd", a, &format!("{unit}/s²"))?;
+    }
+    Ok(())
+}
+
+fn derive_props(body: &Body, g: f64) -> Result<LinkProps, ModelError> {
+    finite_vector("centerline.start", &body.start, "m")?;
+    finite_vector("centerline.end", &body.end, "m")?;
+    let along = body.end - body.start;
+    let length = along.norm();
+    if !(length >= MIN_LINK_LENGTH) {
+        return Err(ModelError::new(
+            "centerline",
+            format!(
+                "start and end are {length} m apart: a link needs a centerline of positive \
+                 length"
+            ),
+        ));
+    }
+    let u = along / length;
+    let axes = section_axes(u, body.v_axis).map_err(|e| e.within("section"))?;
+    body.shape.validate().map_err(|e| e.within("section"))?;
+    let shape_area = body.shape.area();
+    let area = match body.area_override {
+        Some(a) => positive("area", a, "m²")?,
+        None => shape_area,
+    };
+    body.material.validate().map_err(|e| e.within("material"))?;
+    let density = body.material.density(g).ok_or_else(|| {
+        ModelError::new(
+            "material",
+            format!(
+                "material `{}` gives a specific weight, which needs a non-zero gravity to \
+                 turn into a mass; give its density instead",
+                body.material.name
+            ),
+        )
+    })?;
+    let mu = density * area;
+    let jv = mu * body.shape.gyration_sq_v();
+    let jw = mu * body.shape.gyration_sq_w();
+    let ju = jv + jw;
+    let slice_inertia_local = axes.u * axes.u.transpose() * ju
+        + axes.v * axes.v.transpose() * jv
+        + axes.w * axes.w.transpose() * jw;
+    Ok(LinkProps {
+        length,
+        axes,
+        area,
+        shape_area,
+        density,
+        mass_per_length: mu,
+        mass: mu * length,
+        slice_inertia_axes: Vec3::new(ju, jv, jw),
+        slice_inertia_local,
+        cos_alpha: 1.0,
+        sin_alpha: 0.0,
+    })
+}
+
+/// Below this sine of the angle between u and the chosen direction, the two
+/// count as parallel.
+const PARALLEL_SINE: f64 = 1e-9;
+
+fn section_axes(u: Vec3, choice: VAxis) -> Result<SectionAxes, ModelError> {
+    let perpendicular = |dir: Vec3| {
+        let p = dir - u * u.dot(&dir);
+        let n = p.norm();
+        (n > PARALLEL_SINE * dir.norm()).then(|| p / n)
+    };
+    let v = match choice {
+        VAxis::Default => perpendicular(Vec3::y())
+            .or_else(|| perpendicular(Vec3::z()))
+            .ok_or_else(|| ModelError::new("v_axis", "no frame axis is across the centerline"))?,
+        VAxis::Frame(dir) => {
+            finite_vector("v_axis", &dir, "")?;
+            perpendicular(dir).ok_or_else(|| {
+                ModelError::new(
+                    "v_axis",
+                    "the named axis runs along the centerline, so it cannot be a section axis; \
+                     name an axis across the link",
+                )
+            })?
+        }
+    };
+    let w = u.cross(&v);
+    Ok(SectionAxes { u, v, w })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bar(start: Vec3, end: Vec3) -> Body {
+        Body {
+            start,
+            end,
+            shape: Shape::Rectangle { h: 0.1, b: 0.05 },
+            v_axis: VAxis::Default,
+            area_override: None,
+            material: Material::preset("steel_s235").expect("preset"),
+        }
+    }
+
+    fn link(body: Body) -> Link {
+        Link {
+            name: "l".into(),
+            joint: Joint {
+                kind: JointType::Revolute,
+                dh: Dh {
+                    theta: 0.0,
+                    d: 0.0,
+                    a: 1.0,
+                    alpha: 0.0,
+                },
+                limits: JointLimits::default(),
+            },
+            body,
+        }
+    }
+
+    #[test]
+    fn default_v_axis_is_frame_y_or_z_when_along_y() {
+        let g = Vec3::new(0.0, 0.0, -9.81);
+        let r = Robot::new(
+            g,
+            vec![
+                link(bar(Vec3::new(-1.0, 0.0, 0.0), Vec3::zeros())),
+                link(bar(Vec3::zeros(), Vec3::new(0.0, 2.0, 0.0))),
+                link(bar(Vec3::zeros(), Vec3::new(1.0, 1.0, 0.0))),
+            ],
+        )
+        .expect("valid");
+        let p = r.props();
+        assert_eq!(p[0].axes.v, Vec3::y());
+        assert_eq!(p[0].axes.w, Vec3::z());
+        assert_eq!(p[1].axes.v, Vec3::z());
+        assert_eq!(p[1].axes.w, Vec3::x());
+        for props in p {
+            let a = props.axes;
+            assert!((a.u.cross(&a.v) - a.w).norm() < 1e-15);
+            assert!(a.u.dot(&a.v).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn mass_and_slice_inertia_follow_the_area_override_and_the_shape() {
+        let mut body = bar(Vec3::zeros(), Vec3::new(0.0, 0.0, 0.5));
+        body.area_override = Some(0.01);
+        let r = Robot::new(Vec3::new(0.0, 0.0, -9.81), vec![link(body)]).expect("valid");
+        let p = &r.props()[0];
+        assert_eq!(p.mass_per_length, 7850.0 * 0.01);
+        assert!((p.mass - 7850.0 * 0.01 * 0.5).abs() < 1e-12);
+        assert!((p.slice_inertia_axes.y - 78.5 * 0.05 * 0.05 / 12.0).abs() < 1e-15);
+        assert!((p.slice_inertia_axes.z - 78.5 * 0.1 * 0.1 / 12.0).abs() < 1e-15);
+        assert!(matches!(r.warnings(), [Warning::AreaOverride { link: 1, .. }]));
+    }
+
+    #[test]
+    fn zero_length_and_axis_along_link_are_rejected() {
+        let g = Vec3::new(0.0, 0.0, -9.81);
+        let err = Robot::new(g, vec![link(bar(Vec3::x(), Vec3::x()))]).expect_err("zero length");
+        assert_eq!(err.path, "link[1].centerline");
+        let mut body = bar(Vec3::zeros(), Vec3::z());
+        body.v_axis = VAxis::Frame(-Vec3::z());
+        let err = Robot::new(g, vec![link(body)]).expect_err("axis along u");
+        assert_eq!(err.path, "link[1].section.v_axis");
+    }
+}
