@@ -50,7 +50,7 @@ pub enum Command {
         #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(2..))]
         sections: Option<u64>,
         /// Duration T of the cycle in seconds, instead of the file's.
-        #[arg(long, value_name = "T", value_parser = positive_seconds)]
+        #[arg(long, value_name = "T", value_parser = positive_seconds, allow_hyphen_values = true)]
         duration: Option<f64>,
     },
 }

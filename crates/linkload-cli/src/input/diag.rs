@@ -148,7 +148,7 @@ pub fn path_at(doc: &Spanned<DeTable<'_>>, offset: usize) -> Option<String> {
 
 fn descend_table(table: &DeTable<'_>, offset: usize, path: &mut String) {
     for (k, v) in table.iter() {
-        if covers(&k.span(), offset) || covers(&v.span(), offset) {
+        if covers(&k.span(), offset) || covers(&extent(v), offset) {
             if !path.is_empty() {
                 path.push('.');
             }
@@ -164,7 +164,7 @@ fn descend(value: &DeValue<'_>, offset: usize, path: &mut String) {
         DeValue::Table(t) => descend_table(t, offset, path),
         DeValue::Array(a) => {
             for (i, v) in a.iter().enumerate() {
-                if covers(&v.span(), offset) {
+                if covers(&extent(v), offset) {
                     path.push_str(&format!("[{}]", i + 1));
                     descend(v.get_ref(), offset, path);
                     return;
@@ -173,6 +173,32 @@ fn descend(value: &DeValue<'_>, offset: usize, path: &mut String) {
         }
         _ => {}
     }
+}
+
+/// The bytes a value and everything inside it occupy. A table opened by a
+/// `[header]` (or an `[[array]]` element) has a span covering its header only;
+/// its keys follow it in the text.
+fn extent(v: &Spanned<DeValue<'_>>) -> Range<usize> {
+    let mut r = v.span();
+    let mut grow = |s: Range<usize>| {
+        r.start = r.start.min(s.start);
+        r.end = r.end.max(s.end);
+    };
+    match v.get_ref() {
+        DeValue::Table(t) => {
+            for (k, child) in t.iter() {
+                grow(k.span());
+                grow(extent(child));
+            }
+        }
+        DeValue::Array(a) => {
+            for child in a.iter() {
+                grow(extent(child));
+            }
+        }
+        _ => {}
+    }
+    r
 }
 
 fn covers(span: &Range<usize>, offset: usize) -> bool {

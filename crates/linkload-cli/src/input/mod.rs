@@ -39,7 +39,7 @@ pub fn parse(source: &str, shown: &str, base_dir: &Path, fallback_name: &str) ->
     })?;
     let raw: raw::RawModel = toml::from_str(source).map_err(|e| {
         let key = e.span().and_then(|s| diag::path_at(&doc, s.start));
-        Diagnostic::at(shown, source, e.span(), key, e.message().trim_end())
+        Diagnostic::at(shown, source, e.span(), key, plain(e.message().trim_end()))
     })?;
     let name = raw.name.clone().unwrap_or_else(|| fallback_name.to_owned());
     let model = convert::to_model(raw, base_dir).map_err(|e: ModelError| {
@@ -48,4 +48,13 @@ pub fn parse(source: &str, shown: &str, base_dir: &Path, fallback_name: &str) ->
         Diagnostic::at(shown, source, span, key, e.reason)
     })?;
     Ok(LoadedModel { model, name })
+}
+
+/// serde's messages name Rust types; say what the file should contain instead.
+fn plain(message: &str) -> String {
+    message
+        .replace("expected f64", "expected a number")
+        .replace("expected usize", "expected a whole number ≥ 0")
+        .replace("expected u32", "expected a whole number ≥ 0")
+        .replace("expected a string", "expected a quoted string")
 }

@@ -1,0 +1,234 @@
+//! Distributed loads in cases solvable by hand (SPEC §9). Tolerances are
+//! round-off: 1e-12 of the case's load scale (μg or μω²L), which is a few
+//! hundred ulps of the sums involved.
+
+mod common;
+
+use common::{G, assert_close, dh, link};
+use linkload::{
+    Cycle, JointType, LoadComponent, Model, MotionLaw, Robot, Shape, VAxis, Vec3, Workspace,
+    run_cycle,
+};
+use std::f64::consts::FRAC_PI_2;
+
+const ROUND_OFF: f64 = 1e-12;
+
+fn gravity() -> Vec3 {
+    Vec3::new(0.0, 0.0, -G)
+}
+
+fn evaluate(robot: &Robot, motion: Vec<MotionLaw>, t: f64) -> Workspace {
+    let model = Model::new(
+        robot.clone(),
+        motion,
+        Cycle {
+            duration: 1.0,
+            steps: 1,
+            sections: 2,
+        },
+    )
+    .expect("valid model");
+    let mut ws = Workspace::new(robot);
+    model.evaluate(&mut ws, t);
+    ws
+}
+
+#[test]
+fn horizontal_bar_at_rest_carries_only_its_weight_across_it() {
+    // A bar along x at rest; v named as the frame's z axis, so it points up.
+    let length = 1.3;
+    let robot = Robot::new(
+        gravity(),
+        vec![link(
+            JointType::Revolute,
+            dh(0.0, 0.4, length, 0.0),
+            Vec3::new(-length, 0.0, 0.0),
+            Vec3::zeros(),
+            Shape::Rectangle { h: 0.1, b: 0.06 },
+            VAxis::Frame(Vec3::z()),
+        )],
+    )
+    .expect("valid");
+    let mu = robot.props()[0].mass_per_length;
+    let ws = evaluate(&robot, vec![MotionLaw::fixed(0.0).expect("fixed")], 0.3);
+    let loads = &ws.loads[0];
+    let tol = ROUND_OFF * mu * G;
+    for s in [0.0, 0.4, length] {
+        let f = loads.force_axes(s);
+        assert_close("F_u", f.x, 0.0, tol);
+        assert_close("F_v", f.y, -mu * G, tol);
+        assert_close("F_w", f.z, 0.0, tol);
+    }
+    assert!(loads.moment_axes.norm() == 0.0, "a bar at rest has no inertia moment");
+}
+
+#[test]
+fn bar_spinning_about_a_perpendicular_axis_is_pulled_outward_linearly() {
+    // Joint axis z0 vertical; the bar lies along x1 from r0 to r0 + L.
+    let (r0, length, omega) = (0.2, 0.9, 2.5);
+    let robot = Robot::new(
+        gravity(),
+        vec![link(
+            JointType::Revolute,
+            dh(0.0, 0.0, 0.0, 0.0),
+            Vec3::new(r0, 0.0, 0.0),
+            Vec3::new(r0 + length, 0.0, 0.0),
+            Shape::Tube { d: 0.08, t: 0.006 },
+            VAxis::Default,
+        )],
+    )
+    .expect("valid");
+    let mu = robot.props()[0].mass_per_length;
+    let law = MotionLaw::constant_velocity(0.3, omega).expect("law");
+    for t in [0.0, 0.37, 1.9] {
+        let ws = evaluate(&robot, vec![law.clone()], t);
+        let loads = &ws.loads[0];
+        let tol = ROUND_OFF * mu * omega * omega * (r0 + length);
+        for s in [0.0, 0.25, length] {
+            // Centrifugal: μ ω² r outward along u, r the distance from the axis.
+            assert_close("F_u", loads.force_axes(s).x, mu * omega * omega * (r0 + s), tol);
+        }
+        // Gravity is along w (u = x1, v = y1 horizontal, w = z1 up).
+        assert_close("F_w", loads.force_axes(0.5).z, -mu * G, ROUND_OFF * mu * G);
+        assert_close("F_v", loads.force_axes(0.5).y, 0.0, tol);
+        // ω is along a principal axis and constant: no torsion, no bending moment.
+        assert_close("M_u", loads.moment_axes.x, 0.0, ROUND_OFF * mu);
+        assert!(loads.moment_axes.norm() <= ROUND_OFF * mu);
+    }
+}
+
+/// A slider (joint 2, prismatic along z1 which is horizontal) on an arm
+/// spinning about the vertical z0 at rate ω, sliding outward at speed ḋ.
+fn slider(omega: f64, slide_speed: f64) -> (Robot, Vec<MotionLaw>) {
+    let robot = Robot::new(
+        gravity(),
+        vec![
+            link(
+                JointType::Revolute,
+                dh(0.0, 0.5, 0.0, FRAC_PI_2),
+                Vec3::new(0.0, -0.5, 0.0),
+                Vec3::zeros(),
+                Shape::Circle { d: 0.1 },
+                VAxis::Default,
+            ),
+            link(
+                JointType::Prismatic,
+                dh(0.0, 0.0, 0.0, 0.0),
+                Vec3::new(0.0, 0.0, -0.6),
+                Vec3::zeros(),
+                Shape::Rectangle { h: 0.05, b: 0.04 },
+                VAxis::Default,
+            ),
+        ],
+    )
+    .expect("valid");
+    let motion = vec![
+        MotionLaw::constant_velocity(0.0, omega).expect("law"),
+        MotionLaw::constant_velocity(0.7, slide_speed).expect("law"),
+    ];
+    (robot, motion)
+}
+
+#[test]
+fn slider_on_a_rotating_arm_feels_the_coriolis_force_across_it() {
+    let (omega, slide_speed) = (1.7, 0.45);
+    let (robot, motion) = slider(omega, slide_speed);
+    let axes = robot.props()[1].axes;
+    // Frame 2 = frame 1 shifted: u = z2 is the horizontal slide axis, v = y2 = z0
+    // is vertical, w = u × v. The Coriolis acceleration 2 ω z0 × ḋ z1 points
+    // along z0 × z1 = −w, so the d'Alembert force is +2 μ ω ḋ along w.
+    assert_eq!(axes.u, Vec3::z());
+    assert_eq!(axes.v, Vec3::y());
+    assert_eq!(axes.w, -Vec3::x());
+    let mu = robot.props()[1].mass_per_length;
+    let coriolis = 2.0 * mu * omega * slide_speed;
+    for t in [0.0, 0.6, 1.3] {
+        let ws = evaluate(&robot, motion.clone(), t);
+        let loads = &ws.loads[1];
+        let tol = ROUND_OFF * mu * (G + omega * omega * 2.0);
+        for s in [0.0, 0.3, 0.6] {
+            let f = loads.force_axes(s);
+            assert_close("F_w", f.z, coriolis, tol);
+            assert_close("F_v", f.y, -mu * G, tol);
+            // Centrifugal along the slide: the point at s is r = d − 0.6 + s from the axis.
+            let r = 0.7 + slide_speed * t - 0.6 + s;
+            assert_close("F_u", f.x, mu * omega * omega * r, tol);
+        }
+    }
+    // Sliding inward reverses the Coriolis force.
+    let (robot, motion) = slider(omega, -slide_speed);
+    let ws = evaluate(&robot, motion, 0.2);
+    assert_close("F_w reversed", ws.loads[1].force_axes(0.1).z, -coriolis, ROUND_OFF * coriolis * 10.0);
+}
+
+#[test]
+fn angular_acceleration_about_the_bar_axis_gives_torsion_minus_ju_epsilon() {
+    // The bar lies along the joint axis z0 = z1; the joint accelerates at ε.
+    let (h, b, epsilon) = (0.1, 0.07, 3.0);
+    let robot = Robot::new(
+        gravity(),
+        vec![link(
+            JointType::Revolute,
+            dh(0.0, 0.0, 0.0, 0.0),
+            Vec3::zeros(),
+            Vec3::new(0.0, 0.0, 0.8),
+            Shape::Rectangle { h, b },
+            VAxis::Default,
+        )],
+    )
+    .expect("valid");
+    let mu = robot.props()[0].mass_per_length;
+    let j_u = mu * (h * h + b * b) / 12.0;
+    let law = MotionLaw::constant_acceleration(0.0, 0.5, epsilon).expect("law");
+    for t in [0.0, 0.8] {
+        let ws = evaluate(&robot, vec![law.clone()], t);
+        let m = ws.loads[0].moment_axes;
+        assert_close("M_u", m.x, -j_u * epsilon, ROUND_OFF * j_u * epsilon);
+        assert_close("M_v", m.y, 0.0, ROUND_OFF * j_u * epsilon);
+        assert_close("M_w", m.z, 0.0, ROUND_OFF * j_u * epsilon);
+        // Points on the axis do not accelerate: only the weight remains, along u.
+        let f = ws.loads[0].force_axes(0.4);
+        assert_close("F_u", f.x, -mu * G, ROUND_OFF * mu * G);
+        assert!(f.y.abs() <= ROUND_OFF * mu * G && f.z.abs() <= ROUND_OFF * mu * G);
+    }
+}
+
+#[test]
+fn envelope_of_a_spinning_bar_is_at_its_tip_and_holds_every_instant() {
+    let (r0, length, omega) = (0.0, 1.0, 2.0);
+    let robot = Robot::new(
+        Vec3::zeros(),
+        vec![link(
+            JointType::Revolute,
+            dh(0.0, 0.0, 0.0, 0.0),
+            Vec3::new(r0, 0.0, 0.0),
+            Vec3::new(length, 0.0, 0.0),
+            Shape::Circle { d: 0.05 },
+            VAxis::Default,
+        )],
+    )
+    .expect("valid");
+    let mu = robot.props()[0].mass_per_length;
+    let model = Model::new(
+        robot,
+        vec![MotionLaw::constant_velocity(0.0, omega).expect("law")],
+        Cycle {
+            duration: 2.0,
+            steps: 8,
+            sections: 5,
+        },
+    )
+    .expect("valid");
+    let mut seen = 0;
+    let summary = run_cycle(&model, |_| -> Result<(), ()> {
+        seen += 1;
+        Ok(())
+    })
+    .expect("no writer errors");
+    assert_eq!(seen, 9, "K + 1 positions");
+    let fu = summary.envelope.range(0, LoadComponent::Fu);
+    assert_close("max F_u", fu.max.value, mu * omega * omega * length, 1e-12 * mu * omega * omega);
+    assert_eq!((fu.max.section, fu.max.s), (4, length));
+    assert_eq!((fu.min.section, fu.min.s), (0, 0.0));
+    assert_eq!(fu.max.step, 0, "ties keep the earliest instant");
+}
