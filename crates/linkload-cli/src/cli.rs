@@ -62,6 +62,8 @@ fn positive_seconds(s: &str) -> Result<f64, String> {
     if t.is_finite() && t > 0.0 {
         Ok(t)
     } else {
-        Err(format!("the duration must be a positive, finite number of seconds, got {s}"))
+        Err(format!(
+            "the duration must be a positive, finite number of seconds, got {s}"
+        ))
     }
 }

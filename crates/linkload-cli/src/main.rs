@@ -46,7 +46,12 @@ fn load(path: &Path) -> anyhow::Result<input::LoadedModel> {
 fn check(path: &Path) -> anyhow::Result<()> {
     let loaded = load(path)?;
     let mut out = io::stdout().lock();
-    output::table::overview(&mut out, &loaded.model, &loaded.name, &path.display().to_string())?;
+    output::table::overview(
+        &mut out,
+        &loaded.model,
+        &loaded.name,
+        &path.display().to_string(),
+    )?;
     output::table::warnings(&mut out, loaded.model.robot().warnings())?;
     writeln!(out, "\nmodel is valid")?;
     Ok(())
@@ -65,7 +70,10 @@ fn run(
     let cycle = Cycle {
         duration: duration.unwrap_or(file_cycle.duration),
         steps: steps.map(to_usize).transpose()?.unwrap_or(file_cycle.steps),
-        sections: sections.map(to_usize).transpose()?.unwrap_or(file_cycle.sections),
+        sections: sections
+            .map(to_usize)
+            .transpose()?
+            .unwrap_or(file_cycle.sections),
     };
     let model = loaded.model.with_cycle(cycle)?;
     let robot = model.robot();
@@ -74,10 +82,14 @@ fn run(
         .with_context(|| format!("cannot create the output directory {}", dir.display()))?;
     let in_dir = |name: &str| format!("cannot write {}", dir.join(name).display());
     let mut kinematics = KinematicsWriter::new(
-        outputs.file("kinematics.csv").with_context(|| in_dir("kinematics.csv"))?,
+        outputs
+            .file("kinematics.csv")
+            .with_context(|| in_dir("kinematics.csv"))?,
     )?;
     let mut loads = LoadsWriter::new(
-        outputs.file("loads.csv").with_context(|| in_dir("loads.csv"))?,
+        outputs
+            .file("loads.csv")
+            .with_context(|| in_dir("loads.csv"))?,
         cycle.sections,
     )?;
     let summary = run_cycle(&model, |sample| -> io::Result<()> {
@@ -87,11 +99,15 @@ fn run(
     .context("writing the per-sample files")?;
     kinematics.finish()?.flush()?;
     loads.finish()?.flush()?;
-    let mut json = outputs.file("summary.json").with_context(|| in_dir("summary.json"))?;
+    let mut json = outputs
+        .file("summary.json")
+        .with_context(|| in_dir("summary.json"))?;
     output::json::write_summary(&mut json, &model, &loaded.name, &summary)?;
     json.flush()?;
     drop(json);
-    let written = outputs.commit().context("moving the outputs to their final names")?;
+    let written = outputs
+        .commit()
+        .context("moving the outputs to their final names")?;
 
     let mut out = io::stdout().lock();
     output::table::overview(&mut out, &model, &loaded.name, &path.display().to_string())?;

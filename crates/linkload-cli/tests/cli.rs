@@ -13,10 +13,8 @@ impl TempDir {
     fn new(tag: &str) -> TempDir {
         static COUNT: AtomicUsize = AtomicUsize::new(0);
         let n = COUNT.fetch_add(1, Ordering::Relaxed);
-        let dir = std::env::temp_dir().join(format!(
-            "linkload-cli-{tag}-{}-{n}",
-            std::process::id()
-        ));
+        let dir =
+            std::env::temp_dir().join(format!("linkload-cli-{tag}-{}-{n}", std::process::id()));
         let _ = fs::remove_dir_all(&dir);
         fs::create_dir_all(&dir).expect("temp dir");
         TempDir(dir)
@@ -67,7 +65,10 @@ fn read_csv(path: &Path) -> (String, Vec<Vec<f64>>) {
     let rows = lines
         .map(|l| {
             l.split(',')
-                .map(|f| f.parse::<f64>().unwrap_or_else(|_| panic!("`{f}` is a number")))
+                .map(|f| {
+                    f.parse::<f64>()
+                        .unwrap_or_else(|_| panic!("`{f}` is a number"))
+                })
                 .collect()
         })
         .collect();
@@ -90,7 +91,10 @@ fn check_prints_the_overview_and_the_papers_area_warning() {
         "link 5: area override 0.0048 m² differs from the section's own area 0.002400 m² by 100.0 %",
         "model is valid",
     ] {
-        assert!(stdout.contains(expected), "missing `{expected}` in:\n{stdout}");
+        assert!(
+            stdout.contains(expected),
+            "missing `{expected}` in:\n{stdout}"
+        );
     }
     assert_eq!(
         stdout.matches("area override 0.").count(),
@@ -156,8 +160,17 @@ fn the_papers_link_one_carries_only_its_weight_in_the_written_loads() {
     for r in link1 {
         let tol = 1e-12 * weight;
         assert!((r[11] + weight).abs() <= tol, "f_u = {}", r[11]);
-        assert!(r[12].abs() <= tol && r[13].abs() <= tol, "f_v, f_w = {}, {}", r[12], r[13]);
-        assert!(r[17..20].iter().all(|m| m.abs() <= tol), "m = {:?}", &r[17..20]);
+        assert!(
+            r[12].abs() <= tol && r[13].abs() <= tol,
+            "f_v, f_w = {}, {}",
+            r[12],
+            r[13]
+        );
+        assert!(
+            r[17..20].iter().all(|m| m.abs() <= tol),
+            "m = {:?}",
+            &r[17..20]
+        );
     }
 }
 
@@ -173,7 +186,10 @@ fn summary_extremes_are_the_extremes_of_the_written_rows_exactly() {
             .expect("valid JSON");
     for link in 1..=5 {
         for (column, key) in [(11, "f_u"), (12, "f_v"), (13, "f_w"), (17, "m_u")] {
-            let values = rows.iter().filter(|r| r[2] == link as f64).map(|r| r[column]);
+            let values = rows
+                .iter()
+                .filter(|r| r[2] == link as f64)
+                .map(|r| r[column]);
             let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
                 (lo.min(x), hi.max(x))
             });
@@ -185,8 +201,14 @@ fn summary_extremes_are_the_extremes_of_the_written_rows_exactly() {
             // F is affine in s: the envelope, taken at the ends, matches the
             // dense rows to round-off; M is uniform and matches exactly.
             let tol = 1e-12 * hi.abs().max(lo.abs()).max(1.0);
-            assert!((min - lo).abs() <= tol, "link {link} {key}: min {min} vs rows {lo}");
-            assert!((max - hi).abs() <= tol, "link {link} {key}: max {max} vs rows {hi}");
+            assert!(
+                (min - lo).abs() <= tol,
+                "link {link} {key}: min {min} vs rows {lo}"
+            );
+            assert!(
+                (max - hi).abs() <= tol,
+                "link {link} {key}: max {max} vs rows {hi}"
+            );
             // The reported (step, section) is a row holding that value.
             let step = range["max"]["step"].as_f64().expect("step");
             let section = range["max"]["section"].as_f64().expect("section");
@@ -212,12 +234,24 @@ fn kinematics_rows_hold_the_motion_laws_and_orthonormal_rotations() {
     for r in &rows {
         let (t, link) = (r[1], r[2] as usize);
         // The example's laws: θ1 = θ2 = θ4 = π t, θ3 = −π/2 + 2π/3 t, d5 = 0.35 t.
-        let (q0, v) = [(0.0, 180.0 * deg), (0.0, 180.0 * deg), (-90.0 * deg, 120.0 * deg), (0.0, 180.0 * deg), (0.0, 0.35)][link - 1];
-        assert!((r[3] - (q0 + v * t)).abs() <= 1e-14 * (1.0 + v), "q of link {link} at t = {t}");
+        let (q0, v) = [
+            (0.0, 180.0 * deg),
+            (0.0, 180.0 * deg),
+            (-90.0 * deg, 120.0 * deg),
+            (0.0, 180.0 * deg),
+            (0.0, 0.35),
+        ][link - 1];
+        assert!(
+            (r[3] - (q0 + v * t)).abs() <= 1e-14 * (1.0 + v),
+            "q of link {link} at t = {t}"
+        );
         assert_eq!((r[4], r[5]), (v, 0.0));
         let m = nalgebra::Matrix3::from_row_slice(&r[9..18]);
         let err = (m * m.transpose() - nalgebra::Matrix3::identity()).norm();
-        assert!(err < 1e-14, "rotation of link {link} not orthonormal: {err:e}");
+        assert!(
+            err < 1e-14,
+            "rotation of link {link} not orthonormal: {err:e}"
+        );
         assert!((m.determinant() - 1.0).abs() < 1e-14);
     }
 }
@@ -257,7 +291,11 @@ fn every_bad_model_is_rejected_at_its_line_and_key_and_leaves_no_output() {
     files.sort();
     assert!(files.len() >= 10, "the corpus has {} files", files.len());
     for file in files {
-        let rel = file.strip_prefix(&root).expect("inside").display().to_string();
+        let rel = file
+            .strip_prefix(&root)
+            .expect("inside")
+            .display()
+            .to_string();
         let want = expectation(&file);
         for command in ["check", "run"] {
             let tmp = TempDir::new("bad");
@@ -269,17 +307,32 @@ fn every_bad_model_is_rejected_at_its_line_and_key_and_leaves_no_output() {
             }
             let out = linkload(&args);
             let stderr = text(&out.stderr);
-            assert_eq!(out.status.code(), Some(1), "{rel} ({command}): exit code; {stderr}");
+            assert_eq!(
+                out.status.code(),
+                Some(1),
+                "{rel} ({command}): exit code; {stderr}"
+            );
             let first = stderr.lines().next().unwrap_or("");
             let place = match want.line {
                 Some(line) => format!("error: {rel}:{line}:"),
                 None => format!("error: {rel}: "),
             };
-            assert!(first.starts_with(&place), "{rel}: expected `{place}…`, got `{first}`");
+            assert!(
+                first.starts_with(&place),
+                "{rel}: expected `{place}…`, got `{first}`"
+            );
             if !want.key.is_empty() {
-                assert!(first.contains(&format!("`{}`", want.key)), "{rel}: key `{}` not named in `{first}`", want.key);
+                assert!(
+                    first.contains(&format!("`{}`", want.key)),
+                    "{rel}: key `{}` not named in `{first}`",
+                    want.key
+                );
             }
-            assert!(first.contains(&want.message), "{rel}: `{}` not in `{first}`", want.message);
+            assert!(
+                first.contains(&want.message),
+                "{rel}: `{}` not in `{first}`",
+                want.message
+            );
             assert!(!stderr.contains("panicked"), "{rel}: {stderr}");
             assert!(!dir.exists(), "{rel}: a failed run left {}", dir.display());
             assert!(out.stdout.is_empty(), "{rel}: printed to stdout on failure");
@@ -306,7 +359,14 @@ fn every_good_model_and_example_checks_and_runs() {
         assert!(out.status.success(), "{name}: {}", text(&out.stderr));
         let tmp = TempDir::new("good");
         let dir = tmp.path().join("out");
-        let out = linkload(&["run", &name, "-o", dir.to_str().expect("utf-8"), "--steps", "6"]);
+        let out = linkload(&[
+            "run",
+            &name,
+            "-o",
+            dir.to_str().expect("utf-8"),
+            "--steps",
+            "6",
+        ]);
         assert!(out.status.success(), "{name}: {}", text(&out.stderr));
         for f in ["summary.json", "kinematics.csv", "loads.csv"] {
             assert!(dir.join(f).is_file(), "{name}: {f} missing");
@@ -316,7 +376,10 @@ fn every_good_model_and_example_checks_and_runs() {
             .filter_map(|e| e.ok())
             .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
             .collect();
-        assert!(leftovers.is_empty(), "{name}: temporary files left: {leftovers:?}");
+        assert!(
+            leftovers.is_empty(),
+            "{name}: temporary files left: {leftovers:?}"
+        );
     }
 }
 
@@ -328,17 +391,40 @@ fn an_output_path_that_is_a_file_fails_cleanly() {
     let out = linkload(&["run", &rrrrt(), "-o", blocker.to_str().expect("utf-8")]);
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).contains("cannot create the output directory"));
-    assert_eq!(fs::read_to_string(&blocker).expect("intact"), "not a directory");
+    assert_eq!(
+        fs::read_to_string(&blocker).expect("intact"),
+        "not a directory"
+    );
 }
 
 #[test]
 fn command_line_overrides_are_checked() {
-    for (flag, value) in [("--steps", "0"), ("--sections", "1"), ("--duration", "-1"), ("--duration", "nan")] {
+    for (flag, value) in [
+        ("--steps", "0"),
+        ("--sections", "1"),
+        ("--duration", "-1"),
+        ("--duration", "nan"),
+    ] {
         let tmp = TempDir::new("flags");
         let dir = tmp.path().join("out");
-        let out = linkload(&["run", &rrrrt(), "-o", dir.to_str().expect("utf-8"), flag, value]);
-        assert_eq!(out.status.code(), Some(2), "{flag} {value}: usage errors exit with 2");
-        assert!(text(&out.stderr).contains(flag), "{flag} {value}: {}", text(&out.stderr));
+        let out = linkload(&[
+            "run",
+            &rrrrt(),
+            "-o",
+            dir.to_str().expect("utf-8"),
+            flag,
+            value,
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{flag} {value}: usage errors exit with 2"
+        );
+        assert!(
+            text(&out.stderr).contains(flag),
+            "{flag} {value}: {}",
+            text(&out.stderr)
+        );
         assert!(!dir.exists());
     }
 }
@@ -349,7 +435,10 @@ fn every_subcommand_explains_itself_with_an_example() {
         let out = linkload(&[sub, "--help"]);
         assert!(out.status.success());
         let help = text(&out.stdout);
-        assert!(help.contains(&format!("Example: linkload {sub} examples/rrrrt.toml")), "{help}");
+        assert!(
+            help.contains(&format!("Example: linkload {sub} examples/rrrrt.toml")),
+            "{help}"
+        );
     }
     let out = linkload(&["--help"]);
     assert!(text(&out.stdout).contains("check") && text(&out.stdout).contains("run"));

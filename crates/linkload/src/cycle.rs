@@ -179,10 +179,19 @@ pub fn run_cycle<E>(
     Ok(CycleSummary { envelope, warnings })
 }
 
-/// The worst passing of each limit of each joint.
+/// How far a joint went past one of its limits, at its worst.
+#[derive(Debug, Clone, Copy)]
+struct LimitPass {
+    /// Amount past the bound, in the joint's unit.
+    past: f64,
+    value: f64,
+    bound: f64,
+    t: f64,
+}
+
+/// The worst passing of each limit (q, q̇, q̈) of each joint.
 struct LimitMonitor {
-    // Per joint and quantity (q, qd, qdd): (amount past the bound, value, bound, t).
-    worst: Vec<[Option<(f64, f64, f64, f64)>; 3]>,
+    worst: Vec<[Option<LimitPass>; 3]>,
 }
 
 impl LimitMonitor {
@@ -196,8 +205,13 @@ impl LimitMonitor {
         for ((worst, link), state) in self.worst.iter_mut().zip(robot.links()).zip(&ws.joints) {
             let limits = &link.joint.limits;
             let mut check = |slot: usize, value: f64, bound: f64, past: f64| {
-                if past > 0.0 && worst[slot].is_none_or(|w| past > w.0) {
-                    worst[slot] = Some((past, value, bound, t));
+                if past > 0.0 && worst[slot].is_none_or(|w| past > w.past) {
+                    worst[slot] = Some(LimitPass {
+                        past,
+                        value,
+                        bound,
+                        t,
+                    });
                 }
             };
             if let Some((lo, hi)) = limits.q {
@@ -219,12 +233,12 @@ impl LimitMonitor {
                 .into_iter()
                 .zip(["q", "qd", "qdd"])
                 .filter_map(move |(slot, quantity)| {
-                    slot.map(|(_, value, bound, t)| Warning::JointLimit {
+                    slot.map(|p| Warning::JointLimit {
                         joint: i + 1,
                         quantity,
-                        value,
-                        bound,
-                        t,
+                        value: p.value,
+                        bound: p.bound,
+                        t: p.t,
                     })
                 })
         })

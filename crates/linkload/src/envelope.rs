@@ -163,8 +163,7 @@ impl LoadEnvelope {
         step: usize,
         t: f64,
     ) {
-        for ((ranges, link_loads), props) in self.ranges.iter_mut().zip(loads).zip(robot.props())
-        {
+        for ((ranges, link_loads), props) in self.ranges.iter_mut().zip(loads).zip(robot.props()) {
             let last = sections - 1;
             for c in LoadComponent::ALL {
                 let ends: &[usize] = match c {

@@ -31,7 +31,11 @@ fn poses(arm: &RandomArm, ws: &mut Workspace, t: f64) -> Vec<(Mat3, Vec3)> {
 
 fn skew_part(m: &Mat3) -> Vec3 {
     // The axial vector of (m − mᵀ)/2.
-    Vec3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]) * 0.5
+    Vec3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    ) * 0.5
 }
 
 /// First and second central differences of a pose-valued function, with one
@@ -89,7 +93,13 @@ fn smooth_time(motion: &[MotionLaw], t: f64) -> bool {
         .all(|b| (b - t).abs() > 3.0 * H)
 }
 
-fn check(what: &str, frame: usize, exact: &Vec3, approx: &Vec3, scale: f64) -> Result<(), TestCaseError> {
+fn check(
+    what: &str,
+    frame: usize,
+    exact: &Vec3,
+    approx: &Vec3,
+    scale: f64,
+) -> Result<(), TestCaseError> {
     let tol = REL * scale.max(1.0);
     let err = (exact - approx).norm();
     prop_assert!(

@@ -59,7 +59,10 @@ fn horizontal_bar_at_rest_carries_only_its_weight_across_it() {
         assert_close("F_v", f.y, -mu * G, tol);
         assert_close("F_w", f.z, 0.0, tol);
     }
-    assert!(loads.moment_axes.norm() == 0.0, "a bar at rest has no inertia moment");
+    assert!(
+        loads.moment_axes.norm() == 0.0,
+        "a bar at rest has no inertia moment"
+    );
 }
 
 #[test]
@@ -86,7 +89,12 @@ fn bar_spinning_about_a_perpendicular_axis_is_pulled_outward_linearly() {
         let tol = ROUND_OFF * mu * omega * omega * (r0 + length);
         for s in [0.0, 0.25, length] {
             // Centrifugal: μ ω² r outward along u, r the distance from the axis.
-            assert_close("F_u", loads.force_axes(s).x, mu * omega * omega * (r0 + s), tol);
+            assert_close(
+                "F_u",
+                loads.force_axes(s).x,
+                mu * omega * omega * (r0 + s),
+                tol,
+            );
         }
         // Gravity is along w (u = x1, v = y1 horizontal, w = z1 up).
         assert_close("F_w", loads.force_axes(0.5).z, -mu * G, ROUND_OFF * mu * G);
@@ -158,7 +166,12 @@ fn slider_on_a_rotating_arm_feels_the_coriolis_force_across_it() {
     // Sliding inward reverses the Coriolis force.
     let (robot, motion) = slider(omega, -slide_speed);
     let ws = evaluate(&robot, motion, 0.2);
-    assert_close("F_w reversed", ws.loads[1].force_axes(0.1).z, -coriolis, ROUND_OFF * coriolis * 10.0);
+    assert_close(
+        "F_w reversed",
+        ws.loads[1].force_axes(0.1).z,
+        -coriolis,
+        ROUND_OFF * coriolis * 10.0,
+    );
 }
 
 #[test]
@@ -227,7 +240,12 @@ fn envelope_of_a_spinning_bar_is_at_its_tip_and_holds_every_instant() {
     .expect("no writer errors");
     assert_eq!(seen, 9, "K + 1 positions");
     let fu = summary.envelope.range(0, LoadComponent::Fu);
-    assert_close("max F_u", fu.max.value, mu * omega * omega * length, 1e-12 * mu * omega * omega);
+    assert_close(
+        "max F_u",
+        fu.max.value,
+        mu * omega * omega * length,
+        1e-12 * mu * omega * omega,
+    );
     assert_eq!((fu.max.section, fu.max.s), (4, length));
     assert_eq!((fu.min.section, fu.min.s), (0, 0.0));
     assert_eq!(fu.max.step, 0, "ties keep the earliest instant");

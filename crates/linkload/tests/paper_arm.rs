@@ -13,11 +13,46 @@ use std::f64::consts::{FRAC_PI_2, PI};
 fn paper_arm() -> Model {
     let rect = |h, b| Shape::Rectangle { h, b };
     let mut links = vec![
-        link(JointType::Revolute, dh(0.0, 0.85, 0.0, FRAC_PI_2), Vec3::new(0.0, -0.85, 0.0), Vec3::zeros(), rect(0.12, 0.10), VAxis::Default),
-        link(JointType::Revolute, dh(0.0, -0.09, 0.8, 0.0), Vec3::new(-0.8, 0.0, 0.0), Vec3::zeros(), rect(0.10, 0.08), VAxis::Default),
-        link(JointType::Revolute, dh(0.0, -0.09, 0.0, -FRAC_PI_2), Vec3::zeros(), Vec3::new(0.0, 0.0, 0.4), rect(0.10, 0.08), VAxis::Default),
-        link(JointType::Revolute, dh(0.0, 0.8, 0.0, 0.0), Vec3::new(0.0, 0.0, -0.4), Vec3::zeros(), rect(0.10, 0.08), VAxis::Default),
-        link(JointType::Prismatic, dh(0.0, 0.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -0.5), Vec3::zeros(), rect(0.06, 0.04), VAxis::Default),
+        link(
+            JointType::Revolute,
+            dh(0.0, 0.85, 0.0, FRAC_PI_2),
+            Vec3::new(0.0, -0.85, 0.0),
+            Vec3::zeros(),
+            rect(0.12, 0.10),
+            VAxis::Default,
+        ),
+        link(
+            JointType::Revolute,
+            dh(0.0, -0.09, 0.8, 0.0),
+            Vec3::new(-0.8, 0.0, 0.0),
+            Vec3::zeros(),
+            rect(0.10, 0.08),
+            VAxis::Default,
+        ),
+        link(
+            JointType::Revolute,
+            dh(0.0, -0.09, 0.0, -FRAC_PI_2),
+            Vec3::zeros(),
+            Vec3::new(0.0, 0.0, 0.4),
+            rect(0.10, 0.08),
+            VAxis::Default,
+        ),
+        link(
+            JointType::Revolute,
+            dh(0.0, 0.8, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -0.4),
+            Vec3::zeros(),
+            rect(0.10, 0.08),
+            VAxis::Default,
+        ),
+        link(
+            JointType::Prismatic,
+            dh(0.0, 0.0, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -0.5),
+            Vec3::zeros(),
+            rect(0.06, 0.04),
+            VAxis::Default,
+        ),
     ];
     for (l, area) in links.iter_mut().zip([0.012, 0.008, 0.008, 0.008, 0.0048]) {
         l.body.area_override = Some(area);
@@ -25,14 +60,34 @@ fn paper_arm() -> Model {
     }
     let robot = Robot::new(Vec3::new(0.0, 0.0, -G), links).expect("the paper's arm is valid");
     let cv = |q0, v| MotionLaw::constant_velocity(q0, v).expect("law");
-    let motion = vec![cv(0.0, PI), cv(0.0, PI), cv(-FRAC_PI_2, 2.0 * PI / 3.0), cv(0.0, PI), cv(0.0, 0.35)];
-    Model::new(robot, motion, Cycle { duration: 1.0, steps: 36, sections: 21 }).expect("valid")
+    let motion = vec![
+        cv(0.0, PI),
+        cv(0.0, PI),
+        cv(-FRAC_PI_2, 2.0 * PI / 3.0),
+        cv(0.0, PI),
+        cv(0.0, 0.35),
+    ];
+    Model::new(
+        robot,
+        motion,
+        Cycle {
+            duration: 1.0,
+            steps: 36,
+            sections: 21,
+        },
+    )
+    .expect("valid")
 }
 
 #[test]
 fn mass_per_length_is_gamma_s_over_g() {
     let model = paper_arm();
-    for (p, s) in model.robot().props().iter().zip([0.012, 0.008, 0.008, 0.008, 0.0048]) {
+    for (p, s) in model
+        .robot()
+        .props()
+        .iter()
+        .zip([0.012, 0.008, 0.008, 0.008, 0.0048])
+    {
         assert!((p.mass_per_length - 78e3 * s / G).abs() <= 1e-12 * p.mass_per_length);
     }
     // Only link 5's area disagrees with its section (0.0048 vs 0.06 × 0.04).
@@ -99,8 +154,16 @@ fn envelope_equals_the_extremes_of_every_section_at_every_instant() {
             let r = summary.envelope.range(i, *c);
             let scale = r.max.value.abs().max(r.min.value.abs()).max(1.0);
             let tol = 1e-12 * scale;
-            assert!((r.min.value - per_link[k].0).abs() <= tol, "link {} {c} min", i + 1);
-            assert!((r.max.value - per_link[k].1).abs() <= tol, "link {} {c} max", i + 1);
+            assert!(
+                (r.min.value - per_link[k].0).abs() <= tol,
+                "link {} {c} min",
+                i + 1
+            );
+            assert!(
+                (r.max.value - per_link[k].1).abs() <= tol,
+                "link {} {c} max",
+                i + 1
+            );
         }
     }
 }

@@ -7,8 +7,8 @@ use super::raw::{
 };
 use linkload::model::PRESETS;
 use linkload::{
-    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, Model,
-    ModelError, MotionLaw, Robot, Shape, SplineEnds, VAxis, Vec3,
+    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, Model, ModelError,
+    MotionLaw, Robot, Shape, SplineEnds, VAxis, Vec3,
 };
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -51,7 +51,9 @@ pub fn to_model(raw: RawModel, base_dir: &Path) -> Result<Model, ModelError> {
     Model::new(robot, motion, cycle)
 }
 
-fn build_materials(raw: &BTreeMap<String, RawMaterial>) -> Result<BTreeMap<String, Material>, ModelError> {
+fn build_materials(
+    raw: &BTreeMap<String, RawMaterial>,
+) -> Result<BTreeMap<String, Material>, ModelError> {
     let mut out = BTreeMap::new();
     for (name, m) in raw {
         let prefix = format!("materials.{name}");
@@ -65,9 +67,8 @@ fn build_materials(raw: &BTreeMap<String, RawMaterial>) -> Result<BTreeMap<Strin
             ));
         }
         let mut material = match &m.preset {
-            Some(p) => Material::preset(p).ok_or_else(|| {
-                ModelError::new(format!("{prefix}.preset"), unknown_preset(p))
-            })?,
+            Some(p) => Material::preset(p)
+                .ok_or_else(|| ModelError::new(format!("{prefix}.preset"), unknown_preset(p)))?,
             None => Material {
                 name: String::new(),
                 mass: MassDensity::Density(f64::NAN),
@@ -131,7 +132,8 @@ fn build_link(
     let (theta, d) = match kind {
         JointType::Revolute => (
             raw.theta.unwrap_or(0.0),
-            raw.d.ok_or_else(|| missing("d", "a revolute joint needs its constant `d` (m)"))?,
+            raw.d
+                .ok_or_else(|| missing("d", "a revolute joint needs its constant `d` (m)"))?,
         ),
         JointType::Prismatic => (
             raw.theta
@@ -139,11 +141,14 @@ fn build_link(
             raw.d.unwrap_or(0.0),
         ),
     };
-    let limits = raw.limits.as_ref().map_or(JointLimits::default(), |l| JointLimits {
-        q: l.q.map(|[lo, hi]| (lo * q_scale, hi * q_scale)),
-        qd: l.qd.map(|v| v * q_scale),
-        qdd: l.qdd.map(|a| a * q_scale),
-    });
+    let limits = raw
+        .limits
+        .as_ref()
+        .map_or(JointLimits::default(), |l| JointLimits {
+            q: l.q.map(|[lo, hi]| (lo * q_scale, hi * q_scale)),
+            qd: l.qd.map(|v| v * q_scale),
+            qdd: l.qdd.map(|a| a * q_scale),
+        });
     let joint = Joint {
         kind,
         dh: Dh {
@@ -175,7 +180,10 @@ fn build_link(
         start: Vec3::from(raw.centerline.start),
         end: Vec3::from(raw.centerline.end),
         shape: build_shape(&raw.section).map_err(|e| e.within("section"))?,
-        v_axis: raw.section.v_axis.map_or(VAxis::Default, |a| VAxis::Frame(axis(a))),
+        v_axis: raw
+            .section
+            .v_axis
+            .map_or(VAxis::Default, |a| VAxis::Frame(axis(a))),
         area_override: raw.area,
         material,
     };
@@ -252,11 +260,18 @@ fn build_shape(s: &RawSection) -> Result<Shape, ModelError> {
     let shape = match s.shape {
         ShapeKind::Rectangle => {
             check_keys("shape `rectangle`", &given, &["h", "b"], 2)?;
-            Shape::Rectangle { h: get(s.h), b: get(s.b) }
+            Shape::Rectangle {
+                h: get(s.h),
+                b: get(s.b),
+            }
         }
         ShapeKind::HollowRectangle => {
             check_keys("shape `hollow_rectangle`", &given, &["h", "b", "t"], 3)?;
-            Shape::HollowRectangle { h: get(s.h), b: get(s.b), t: get(s.t) }
+            Shape::HollowRectangle {
+                h: get(s.h),
+                b: get(s.b),
+                t: get(s.t),
+            }
         }
         ShapeKind::Circle => {
             check_keys("shape `circle`", &given, &["d"], 1)?;
@@ -264,7 +279,10 @@ fn build_shape(s: &RawSection) -> Result<Shape, ModelError> {
         }
         ShapeKind::Tube => {
             check_keys("shape `tube`", &given, &["d", "t"], 2)?;
-            Shape::Tube { d: get(s.d), t: get(s.t) }
+            Shape::Tube {
+                d: get(s.d),
+                t: get(s.t),
+            }
         }
     };
     Ok(shape)
@@ -304,15 +322,20 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
             MotionLaw::constant_velocity(val(m.q0) * q, val(m.v) * q)
         }
         LawKind::ConstantAcceleration => {
-            check_keys(&what("constant_acceleration"), &given, &["q0", "acc", "v0"], 2)?;
-            MotionLaw::constant_acceleration(
-                val(m.q0) * q,
-                m.v0.unwrap_or(0.0) * q,
-                val(m.acc) * q,
-            )
+            check_keys(
+                &what("constant_acceleration"),
+                &given,
+                &["q0", "acc", "v0"],
+                2,
+            )?;
+            MotionLaw::constant_acceleration(val(m.q0) * q, m.v0.unwrap_or(0.0) * q, val(m.acc) * q)
         }
         LawKind::Cubic | LawKind::Quintic => {
-            let name = if m.law == LawKind::Cubic { "cubic" } else { "quintic" };
+            let name = if m.law == LawKind::Cubic {
+                "cubic"
+            } else {
+                "quintic"
+            };
             check_keys(&what(name), &given, &["q0", "q1", "t1", "t0"], 3)?;
             let args = (val(m.q0) * q, val(m.q1) * q, m.t0.unwrap_or(0.0), val(m.t1));
             if m.law == LawKind::Cubic {

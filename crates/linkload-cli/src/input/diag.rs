@@ -3,8 +3,8 @@
 
 use std::fmt;
 use std::ops::Range;
-use toml::de::{DeTable, DeValue};
 use toml::Spanned;
+use toml::de::{DeTable, DeValue};
 
 /// An error located in a source file.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -51,7 +51,9 @@ impl Diagnostic {
                 .map_or(source.len(), |i| start + i);
             let line_no = source[..start].matches('\n').count() + 1;
             let col = source[line_start..start].chars().count() + 1;
-            let text = source[line_start..line_end].trim_end_matches('\r').to_owned();
+            let text = source[line_start..line_end]
+                .trim_end_matches('\r')
+                .to_owned();
             let end = span.end.clamp(start, line_end);
             let width = source[start..end].chars().count().max(1);
             d.location = Some((line_no, col));
@@ -77,7 +79,14 @@ impl fmt::Display for Diagnostic {
             writeln!(f)?;
             writeln!(f, "{:gutter$} |", "")?;
             writeln!(f, "{line} | {text}")?;
-            write!(f, "{:gutter$} | {:pad$}{}", "", "", "^".repeat(*width), pad = col - 1)?;
+            write!(
+                f,
+                "{:gutter$} | {:pad$}{}",
+                "",
+                "",
+                "^".repeat(*width),
+                pad = col - 1
+            )?;
         }
         Ok(())
     }

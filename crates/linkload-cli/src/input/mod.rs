@@ -23,29 +23,50 @@ pub struct LoadedModel {
 /// Reads, parses and checks the model file at `path`.
 pub fn load(path: &Path) -> Result<LoadedModel, Box<Diagnostic>> {
     let shown = path.display().to_string();
-    let source = std::fs::read_to_string(path)
-        .map_err(|e| Box::new(Diagnostic::file(&shown, format!("cannot read the model file: {e}"))))?;
+    let source = std::fs::read_to_string(path).map_err(|e| {
+        Box::new(Diagnostic::file(
+            &shown,
+            format!("cannot read the model file: {e}"),
+        ))
+    })?;
     let base_dir = path.parent().unwrap_or(Path::new("."));
     let fallback = path
         .file_stem()
         .map_or_else(|| "model".to_owned(), |s| s.to_string_lossy().into_owned());
-    parse(&source, &shown, base_dir, &fallback).map_err(Box::new)
+    parse(&source, &shown, base_dir, &fallback)
 }
 
 /// Parses and checks model text; `shown` names the file in messages.
-pub fn parse(source: &str, shown: &str, base_dir: &Path, fallback_name: &str) -> Result<LoadedModel, Diagnostic> {
+pub fn parse(
+    source: &str,
+    shown: &str,
+    base_dir: &Path,
+    fallback_name: &str,
+) -> Result<LoadedModel, Box<Diagnostic>> {
     let doc = DeTable::parse(source).map_err(|e| {
-        Diagnostic::at(shown, source, e.span(), None, e.message().trim_end())
+        Box::new(Diagnostic::at(
+            shown,
+            source,
+            e.span(),
+            None,
+            e.message().trim_end(),
+        ))
     })?;
     let raw: raw::RawModel = toml::from_str(source).map_err(|e| {
         let key = e.span().and_then(|s| diag::path_at(&doc, s.start));
-        Diagnostic::at(shown, source, e.span(), key, plain(e.message().trim_end()))
+        Box::new(Diagnostic::at(
+            shown,
+            source,
+            e.span(),
+            key,
+            plain(e.message().trim_end()),
+        ))
     })?;
     let name = raw.name.clone().unwrap_or_else(|| fallback_name.to_owned());
     let model = convert::to_model(raw, base_dir).map_err(|e: ModelError| {
         let span = diag::span_of_path(&doc, &e.path);
         let key = (!e.path.is_empty()).then(|| e.path.clone());
-        Diagnostic::at(shown, source, span, key, e.reason)
+        Box::new(Diagnostic::at(shown, source, span, key, e.reason))
     })?;
     Ok(LoadedModel { model, name })
 }

@@ -123,7 +123,9 @@ fn section_info(shape: &Shape) -> SectionInfo {
     };
     match *shape {
         Shape::Rectangle { h, b } => (info.h, info.b) = (Some(h), Some(b)),
-        Shape::HollowRectangle { h, b, t } => (info.h, info.b, info.t) = (Some(h), Some(b), Some(t)),
+        Shape::HollowRectangle { h, b, t } => {
+            (info.h, info.b, info.t) = (Some(h), Some(b), Some(t))
+        }
         Shape::Circle { d } => info.d = Some(d),
         Shape::Tube { d, t } => (info.d, info.t) = (Some(d), Some(t)),
     }

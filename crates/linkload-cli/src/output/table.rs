@@ -68,7 +68,12 @@ pub fn overview(out: &mut impl io::Write, model: &Model, name: &str, file: &str)
             if offset == 0.0 {
                 format!("q{}", i + 1)
             } else {
-                format!("q{} {} {}", i + 1, if offset < 0.0 { "-" } else { "+" }, num(offset.abs(), 6))
+                format!(
+                    "q{} {} {}",
+                    i + 1,
+                    if offset < 0.0 { "-" } else { "+" },
+                    num(offset.abs(), 6)
+                )
             }
         };
         let (theta, d) = match link.joint.kind {
@@ -112,10 +117,20 @@ pub fn overview(out: &mut impl io::Write, model: &Model, name: &str, file: &str)
         );
     }
     if robot.links().iter().any(|l| l.body.area_override.is_some()) {
-        let _ = writeln!(s, "  * area override: the mass uses it, the slice inertia uses the shape");
+        let _ = writeln!(
+            s,
+            "  * area override: the mass uses it, the slice inertia uses the shape"
+        );
     }
-    let _ = writeln!(s, "  total mass of the links: {} kg", num(robot.total_mass(), 6));
-    let _ = writeln!(s, "\nSection axes in frame i (u along the centerline, v and w principal)");
+    let _ = writeln!(
+        s,
+        "  total mass of the links: {} kg",
+        num(robot.total_mass(), 6)
+    );
+    let _ = writeln!(
+        s,
+        "\nSection axes in frame i (u along the centerline, v and w principal)"
+    );
     let _ = writeln!(s, "  {:>2}  {:<22}  {:<22}  {:<22}", "i", "u", "v", "w");
     for (i, p) in robot.props().iter().enumerate() {
         let a = &p.axes;
@@ -147,6 +162,11 @@ pub fn warnings(out: &mut impl io::Write, warnings: &[Warning]) -> io::Result<()
     Ok(())
 }
 
+/// Values smaller than this fraction of a link's largest force intensity
+/// (times 1 m for moments) are round-off of quantities that vanish, and are
+/// printed as 0. The JSON and CSV outputs keep every digit.
+const DISPLAY_NOISE: f64 = 1e-12;
+
 /// The per-link table of load extremes printed by `run`.
 pub fn extremes(out: &mut impl io::Write, model: &Model, summary: &CycleSummary) -> io::Result<()> {
     let mut s = String::new();
@@ -154,23 +174,41 @@ pub fn extremes(out: &mut impl io::Write, model: &Model, summary: &CycleSummary)
         s,
         "\nExtremes of the distributed loads over the cycle (s from the centerline start, t the instant)"
     );
-    for (i, (link, p)) in model.robot().links().iter().zip(model.robot().props()).enumerate() {
-        let _ = writeln!(s, "\nlink {} ({}), L = {} m", i + 1, link.name, num(p.length, 6));
+    let robot = model.robot();
+    for (i, (link, p)) in robot.links().iter().zip(robot.props()).enumerate() {
+        let ranges = LoadComponent::ALL.map(|c| (c, summary.envelope.range(i, c)));
+        let scale = ranges
+            .iter()
+            .map(|(_, r)| r.min.value.abs().max(r.max.value.abs()))
+            .fold(0.0, f64::max);
+        let shown = |x: f64| {
+            if x.abs() <= DISPLAY_NOISE * scale {
+                "0".to_owned()
+            } else {
+                num(x, 6)
+            }
+        };
+        let _ = writeln!(
+            s,
+            "\nlink {} ({}), L = {} m",
+            i + 1,
+            link.name,
+            num(p.length, 6)
+        );
         let _ = writeln!(
             s,
             "  {:<13}  {:>12}  {:>7}  {:>7}    {:>12}  {:>7}  {:>7}",
             "load", "min", "s [m]", "t [s]", "max", "s [m]", "t [s]"
         );
-        for c in LoadComponent::ALL {
-            let r = summary.envelope.range(i, c);
+        for (c, r) in ranges {
             let _ = writeln!(
                 s,
                 "  {:<13}  {:>12}  {:>7}  {:>7}    {:>12}  {:>7}  {:>7}",
                 format!("{c} [{}]", c.unit()),
-                num(r.min.value, 6),
+                shown(r.min.value),
                 num(r.min.s, 4),
                 num(r.min.t, 4),
-                num(r.max.value, 6),
+                shown(r.max.value),
                 num(r.max.s, 4),
                 num(r.max.t, 4)
             );
@@ -188,7 +226,7 @@ mod tests {
         assert_eq!(num(0.0, 6), "0");
         assert_eq!(num(0.85, 6), "0.85");
         assert_eq!(num(-936.0, 6), "-936");
-        assert_eq!(num(1.5707963267948966, 6), "1.5708");
+        assert_eq!(num(std::f64::consts::FRAC_PI_2, 6), "1.5708");
         assert_eq!(num(-1e-17, 6), "-1.00000e-17");
         assert_eq!(num(123456.789, 6), "123457");
     }

@@ -257,7 +257,10 @@ impl Robot {
     pub fn new(gravity: Vec3, links: Vec<Link>) -> Result<Robot, ModelError> {
         finite_vector("gravity", &gravity, "m/s²")?;
         if links.is_empty() {
-            return Err(ModelError::new("link", "a manipulator needs at least one link"));
+            return Err(ModelError::new(
+                "link",
+                "a manipulator needs at least one link",
+            ));
         }
         let g = gravity.norm();
         let mut props = Vec::with_capacity(links.len());
@@ -353,7 +356,7 @@ fn derive_props(body: &Body, g: f64) -> Result<LinkProps, ModelError> {
     finite_vector("centerline.end", &body.end, "m")?;
     let along = body.end - body.start;
     let length = along.norm();
-    if !(length >= MIN_LINK_LENGTH) {
+    if length < MIN_LINK_LENGTH {
         return Err(ModelError::new(
             "centerline",
             format!(
@@ -498,7 +501,10 @@ mod tests {
         assert!((p.mass - 7850.0 * 0.01 * 0.5).abs() < 1e-12);
         assert!((p.slice_inertia_axes.y - 78.5 * 0.05 * 0.05 / 12.0).abs() < 1e-15);
         assert!((p.slice_inertia_axes.z - 78.5 * 0.1 * 0.1 / 12.0).abs() < 1e-15);
-        assert!(matches!(r.warnings(), [Warning::AreaOverride { link: 1, .. }]));
+        assert!(matches!(
+            r.warnings(),
+            [Warning::AreaOverride { link: 1, .. }]
+        ));
     }
 
     #[test]

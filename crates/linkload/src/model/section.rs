@@ -180,7 +180,11 @@ mod tests {
 
     #[test]
     fn hollow_rectangle_is_outer_minus_inner() {
-        let s = Shape::HollowRectangle { h: 0.1, b: 0.06, t: 0.005 };
+        let s = Shape::HollowRectangle {
+            h: 0.1,
+            b: 0.06,
+            t: 0.005,
+        };
         let outer = Shape::Rectangle { h: 0.1, b: 0.06 };
         let inner = Shape::Rectangle { h: 0.09, b: 0.05 };
         assert!(close(s.area(), outer.area() - inner.area()));
@@ -208,8 +212,21 @@ mod tests {
     fn impossible_dimensions_are_rejected_with_the_key() {
         let bad = [
             (Shape::Rectangle { h: -0.1, b: 0.1 }, "h"),
-            (Shape::Rectangle { h: 0.1, b: f64::NAN }, "b"),
-            (Shape::HollowRectangle { h: 0.1, b: 0.1, t: 0.05 }, "t"),
+            (
+                Shape::Rectangle {
+                    h: 0.1,
+                    b: f64::NAN,
+                },
+                "b",
+            ),
+            (
+                Shape::HollowRectangle {
+                    h: 0.1,
+                    b: 0.1,
+                    t: 0.05,
+                },
+                "t",
+            ),
             (Shape::Circle { d: 0.0 }, "d"),
             (Shape::Tube { d: 0.1, t: 0.06 }, "t"),
         ];

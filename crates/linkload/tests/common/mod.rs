@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use linkload::{
-    Body, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, MotionLaw, Robot,
-    Shape, SplineEnds, VAxis, Vec3,
+    Body, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, MotionLaw, Robot, Shape,
+    SplineEnds, VAxis, Vec3,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -121,7 +121,8 @@ fn v_axis() -> impl Strategy<Value = VAxis> {
 pub fn motion_law() -> impl Strategy<Value = MotionLaw> {
     let any = -1.5..1.5f64;
     prop_oneof![
-        any.clone().prop_map(|q| MotionLaw::fixed(q).expect("finite")),
+        any.clone()
+            .prop_map(|q| MotionLaw::fixed(q).expect("finite")),
         (any.clone(), any.clone())
             .prop_map(|(q0, v)| MotionLaw::constant_velocity(q0, v).expect("finite")),
         (any.clone(), any.clone(), any.clone()).prop_map(|(q0, v0, a)| {
@@ -131,12 +132,18 @@ pub fn motion_law() -> impl Strategy<Value = MotionLaw> {
             .prop_map(|(q0, q1, t0, dt)| MotionLaw::cubic(q0, q1, t0, t0 + dt).expect("valid")),
         (any.clone(), any.clone(), 0.0..0.5f64, 0.3..1.5f64)
             .prop_map(|(q0, q1, t0, dt)| MotionLaw::quintic(q0, q1, t0, t0 + dt).expect("valid")),
-        (any.clone(), any.clone(), 0.5..3.0f64, 1.0..6.0f64, 0.0..0.5f64).prop_map(
-            |(q0, q1, v, a, t0)| MotionLaw::trapezoidal(q0, q1, v, a, t0).expect("valid")
-        ),
-        (any.clone(), 0.0..1.0f64, 0.1..0.8f64, -3.0..3.0f64).prop_map(|(m, amp, f, ph)| {
-            MotionLaw::harmonic(m, amp, f, ph).expect("valid")
-        }),
+        (
+            any.clone(),
+            any.clone(),
+            0.5..3.0f64,
+            1.0..6.0f64,
+            0.0..0.5f64
+        )
+            .prop_map(
+                |(q0, q1, v, a, t0)| MotionLaw::trapezoidal(q0, q1, v, a, t0).expect("valid")
+            ),
+        (any.clone(), 0.0..1.0f64, 0.1..0.8f64, -3.0..3.0f64)
+            .prop_map(|(m, amp, f, ph)| { MotionLaw::harmonic(m, amp, f, ph).expect("valid") }),
         (
             prop::collection::vec((0.2..0.6f64, -1.0..1.0f64), 2..7),
             prop_oneof![Just(SplineEnds::Natural), Just(SplineEnds::Clamped)]
@@ -173,7 +180,14 @@ fn random_link() -> impl Strategy<Value = Link> {
                 {
                     return None;
                 }
-                let mut l = link(kind, dh(theta, d, a, alpha), start, start + dir * len, shape, v_axis);
+                let mut l = link(
+                    kind,
+                    dh(theta, d, a, alpha),
+                    start,
+                    start + dir * len,
+                    shape,
+                    v_axis,
+                );
                 l.body.material = material(rho);
                 Some(l)
             },
