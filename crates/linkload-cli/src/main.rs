@@ -45,6 +45,8 @@ fn load(path: &Path) -> anyhow::Result<input::LoadedModel> {
 
 fn check(path: &Path) -> anyhow::Result<()> {
     let loaded = load(path)?;
+    // Sampling the cycle, without writing anything, finds the joint limits passed.
+    let summary = run_cycle(&loaded.model, |_| Ok::<(), io::Error>(()))?;
     let mut out = io::stdout().lock();
     output::table::overview(
         &mut out,
@@ -52,7 +54,7 @@ fn check(path: &Path) -> anyhow::Result<()> {
         &loaded.name,
         &path.display().to_string(),
     )?;
-    output::table::warnings(&mut out, loaded.model.robot().warnings())?;
+    output::table::warnings(&mut out, &summary.warnings)?;
     writeln!(out, "\nmodel is valid")?;
     Ok(())
 }

@@ -443,3 +443,69 @@ fn every_subcommand_explains_itself_with_an_example() {
     let out = linkload(&["--help"]);
     assert!(text(&out.stdout).contains("check") && text(&out.stdout).contains("run"));
 }
+
+#[test]
+fn passed_joint_limits_and_unfinished_moves_are_warnings_not_errors() {
+    let tmp = TempDir::new("warn");
+    let model = tmp.path().join("warn.toml");
+    fs::write(
+        &model,
+        r#"linkload = 1
+[cycle]
+duration = 1.0
+steps = 10
+sections = 2
+
+[[link]]
+joint = "revolute"
+d = 0.0
+a = 0.5
+alpha = 0.0
+limits = { qd = 0.5 }
+motion = { law = "constant_velocity", q0 = 0.0, v = 0.8 }
+centerline = { start = [-0.5, 0.0, 0.0], end = [0.0, 0.0, 0.0] }
+section = { shape = "circle", d = 0.05 }
+material = "steel_s235"
+
+[[link]]
+joint = "prismatic"
+theta = 0.0
+a = 0.0
+alpha = 0.0
+motion = { law = "cubic", q0 = 0.0, q1 = 0.2, t1 = 3.0 }
+centerline = { start = [0.0, 0.0, -0.3], end = [0.0, 0.0, 0.0] }
+section = { shape = "circle", d = 0.03 }
+material = "steel_s235"
+"#,
+    )
+    .expect("write model");
+    let name = model.to_str().expect("utf-8");
+    let limit =
+        "joint 1: qd reaches 0.800000 rad/s at t = 0.000000 s, past its limit 0.500000 rad/s";
+    let unfinished =
+        "joint 2: its motion law moves until t = 3 s, after the end of the cycle (T = 1 s)";
+    let out = linkload(&["check", name]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains(limit) && stdout.contains(unfinished),
+        "{stdout}"
+    );
+    let dir = tmp.path().join("out");
+    let out = linkload(&["run", name, "-o", dir.to_str().expect("utf-8")]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(dir.join("summary.json")).expect("summary"))
+            .expect("valid JSON");
+    let warnings: Vec<&str> = summary["warnings"]
+        .as_array()
+        .expect("array")
+        .iter()
+        .filter_map(|w| w.as_str())
+        .collect();
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
+    assert!(
+        warnings[0].starts_with(unfinished) && warnings[1] == limit,
+        "{warnings:?}"
+    );
+}

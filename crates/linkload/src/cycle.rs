@@ -65,6 +65,7 @@ pub struct Model {
     robot: Robot,
     motion: Vec<MotionLaw>,
     cycle: Cycle,
+    warnings: Vec<Warning>,
 }
 
 impl Model {
@@ -87,11 +88,37 @@ impl Model {
             ));
         }
         cycle.validate()?;
-        Ok(Model {
+        let mut model = Model {
             robot,
             motion,
             cycle,
-        })
+            warnings: Vec::new(),
+        };
+        model.warnings = model.find_warnings();
+        Ok(model)
+    }
+
+    /// The robot's warnings, then the motion laws that outlast the cycle.
+    fn find_warnings(&self) -> Vec<Warning> {
+        let mut warnings = self.robot.warnings().to_vec();
+        for (i, law) in self.motion.iter().enumerate() {
+            if let Some((_, end)) = law.moving_span()
+                && end > self.cycle.duration
+            {
+                warnings.push(Warning::MotionPastCycle {
+                    joint: i + 1,
+                    end,
+                    duration: self.cycle.duration,
+                });
+            }
+        }
+        warnings
+    }
+
+    /// Warnings known before sampling: area overrides and motion laws that
+    /// outlast the cycle. [`run_cycle`] adds the joint limits passed.
+    pub fn warnings(&self) -> &[Warning] {
+        &self.warnings
     }
 
     /// The robot.
@@ -116,6 +143,7 @@ impl Model {
     pub fn with_cycle(mut self, cycle: Cycle) -> Result<Model, ModelError> {
         cycle.validate()?;
         self.cycle = cycle;
+        self.warnings = self.find_warnings();
         Ok(self)
     }
 
@@ -146,7 +174,7 @@ pub struct Sample<'a> {
 pub struct CycleSummary {
     /// Extremes of the distributed loads.
     pub envelope: LoadEnvelope,
-    /// The robot's warnings, then the joint limits passed during the cycle.
+    /// The model's warnings, then the joint limits passed during the cycle.
     pub warnings: Vec<Warning>,
 }
 
@@ -174,8 +202,8 @@ pub fn run_cycle<E>(
             workspace: &ws,
         })?;
     }
-    let mut warnings = robot.warnings().to_vec();
-    warnings.extend(limits.into_warnings());
+    let mut warnings = model.warnings.clone();
+    warnings.extend(limits.into_warnings(robot));
     Ok(CycleSummary { envelope, warnings })
 }
 
@@ -227,20 +255,26 @@ impl LimitMonitor {
         }
     }
 
-    fn into_warnings(self) -> impl Iterator<Item = Warning> {
-        self.worst.into_iter().enumerate().flat_map(|(i, slots)| {
-            slots
-                .into_iter()
-                .zip(["q", "qd", "qdd"])
-                .filter_map(move |(slot, quantity)| {
-                    slot.map(|p| Warning::JointLimit {
-                        joint: i + 1,
-                        quantity,
-                        value: p.value,
-                        bound: p.bound,
-                        t: p.t,
+    fn into_warnings(self, robot: &Robot) -> impl Iterator<Item = Warning> {
+        self.worst
+            .into_iter()
+            .zip(robot.links())
+            .enumerate()
+            .flat_map(|(i, (slots, link))| {
+                slots
+                    .into_iter()
+                    .zip(["q", "qd", "qdd"])
+                    .zip(link.joint.kind.units())
+                    .filter_map(move |((slot, quantity), unit)| {
+                        slot.map(|p| Warning::JointLimit {
+                            joint: i + 1,
+                            quantity,
+                            value: p.value,
+                            bound: p.bound,
+                            unit,
+                            t: p.t,
+                        })
                     })
-                })
-        })
+            })
     }
 }

@@ -517,6 +517,21 @@ impl MotionLaw {
         }
     }
 
+    /// The interval `(start, end)` (s) outside which the law holds q still,
+    /// for laws that move only for a while (cubic, quintic, trapezoidal,
+    /// spline); `None` for laws that move, or rest, for all time.
+    pub fn moving_span(&self) -> Option<(f64, f64)> {
+        match &self.law {
+            Law::Fixed { .. }
+            | Law::ConstantVelocity { .. }
+            | Law::ConstantAcceleration { .. }
+            | Law::Harmonic { .. } => None,
+            Law::Blend { t0, t1, .. } => Some((*t0, *t1)),
+            Law::Trapezoidal(trap) => Some((trap.t0, trap.t0 + trap.duration)),
+            Law::Spline(spline) => Some((spline.times[0], spline.times[spline.times.len() - 1])),
+        }
+    }
+
     /// Name of the law as in the model file: `fixed`, `constant_velocity`,
     /// `constant_acceleration`, `cubic`, `quintic`, `trapezoidal`,
     /// `harmonic` or `spline`.

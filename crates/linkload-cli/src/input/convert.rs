@@ -403,25 +403,28 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
     }
 }
 
-/// Reads `t,q` samples from a CSV file: two numeric columns, an optional
-/// header row, `#` comments.
+/// Reads `t,q` samples from a CSV file: two numeric columns, `#` comments,
+/// and an optional header row as the first line, with no number in it.
 fn read_samples(path: &Path, shown: &str) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| ModelError::new("file", format!("cannot read `{shown}`: {e}")))?;
     let (mut times, mut values) = (Vec::new(), Vec::new());
+    let mut first = true;
     for (n, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
         if line.is_empty() {
             continue;
         }
         let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let parsed: Option<Vec<f64>> = fields.iter().map(|f| f.parse().ok()).collect();
-        match parsed {
-            Some(p) if p.len() == 2 => {
-                times.push(p[0]);
-                values.push(p[1]);
+        let numbers: Vec<Option<f64>> = fields.iter().map(|f| f.parse().ok()).collect();
+        let is_header = first && fields.len() == 2 && numbers.iter().all(Option::is_none);
+        first = false;
+        match numbers[..] {
+            _ if is_header => {}
+            [Some(t), Some(q)] => {
+                times.push(t);
+                values.push(q);
             }
-            None if times.is_empty() && fields.len() == 2 => {} // header row
             _ => {
                 return Err(ModelError::new(
                     "file",

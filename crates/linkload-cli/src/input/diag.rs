@@ -148,34 +148,40 @@ fn useful_span(key: Range<usize>, value: Range<usize>) -> Range<usize> {
 }
 
 /// The key path (`link[2].section.h`, indices from 1) of the innermost value
-/// whose key or value covers byte `offset`.
-pub fn path_at(doc: &Spanned<DeTable<'_>>, offset: usize) -> Option<String> {
+/// whose key or value covers the byte range `span`. An error about a whole
+/// table (a missing key) covers more than any one of its entries, and is
+/// attributed to the table itself; an empty span (a key missing from the
+/// document's top level) to no key.
+pub fn path_at(doc: &Spanned<DeTable<'_>>, span: Range<usize>) -> Option<String> {
+    if span.is_empty() {
+        return None;
+    }
     let mut path = String::new();
-    descend_table(doc.get_ref(), offset, &mut path);
+    descend_table(doc.get_ref(), &span, &mut path);
     (!path.is_empty()).then_some(path)
 }
 
-fn descend_table(table: &DeTable<'_>, offset: usize, path: &mut String) {
+fn descend_table(table: &DeTable<'_>, span: &Range<usize>, path: &mut String) {
     for (k, v) in table.iter() {
-        if covers(&k.span(), offset) || covers(&extent(v), offset) {
+        if covers(&k.span(), span) || covers(&extent(v), span) {
             if !path.is_empty() {
                 path.push('.');
             }
             path.push_str(k.get_ref());
-            descend(v.get_ref(), offset, path);
+            descend(v.get_ref(), span, path);
             return;
         }
     }
 }
 
-fn descend(value: &DeValue<'_>, offset: usize, path: &mut String) {
+fn descend(value: &DeValue<'_>, span: &Range<usize>, path: &mut String) {
     match value {
-        DeValue::Table(t) => descend_table(t, offset, path),
+        DeValue::Table(t) => descend_table(t, span, path),
         DeValue::Array(a) => {
             for (i, v) in a.iter().enumerate() {
-                if covers(&extent(v), offset) {
+                if covers(&extent(v), span) {
                     path.push_str(&format!("[{}]", i + 1));
-                    descend(v.get_ref(), offset, path);
+                    descend(v.get_ref(), span, path);
                     return;
                 }
             }
@@ -210,6 +216,7 @@ fn extent(v: &Spanned<DeValue<'_>>) -> Range<usize> {
     r
 }
 
-fn covers(span: &Range<usize>, offset: usize) -> bool {
-    span.start <= offset && offset < span.end.max(span.start + 1)
+/// Whether `outer` contains all of `inner`.
+fn covers(outer: &Range<usize>, inner: &Range<usize>) -> bool {
+    outer.start <= inner.start && inner.end <= outer.end
 }

@@ -53,7 +53,7 @@ pub fn parse(
         ))
     })?;
     let raw: raw::RawModel = toml::from_str(source).map_err(|e| {
-        let key = e.span().and_then(|s| diag::path_at(&doc, s.start));
+        let key = e.span().and_then(|s| diag::path_at(&doc, s));
         Box::new(Diagnostic::at(
             shown,
             source,

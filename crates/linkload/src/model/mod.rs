@@ -33,9 +33,14 @@ impl JointType {
 
     /// Unit of the generalized coordinate: `rad` or `m`.
     pub fn unit(self) -> &'static str {
+        self.units()[0]
+    }
+
+    /// Units of q, q̇ and q̈.
+    pub fn units(self) -> [&'static str; 3] {
         match self {
-            JointType::Revolute => "rad",
-            JointType::Prismatic => "m",
+            JointType::Revolute => ["rad", "rad/s", "rad/s²"],
+            JointType::Prismatic => ["m", "m/s", "m/s²"],
         }
     }
 }
@@ -184,18 +189,30 @@ pub enum Warning {
         /// The shape's area, m².
         shape_area: f64,
     },
-    /// A joint went past one of its limits during the cycle.
+    /// A joint went past one of its limits at a sampled instant of the cycle.
     JointLimit {
         /// Joint number (from 1).
         joint: usize,
         /// `q`, `qd` or `qdd`.
         quantity: &'static str,
-        /// The worst value reached, in the joint's SI unit.
+        /// The worst value reached, in `unit`.
         value: f64,
-        /// The bound it passed.
+        /// The bound it passed, in `unit`.
         bound: f64,
+        /// SI unit of the quantity (`rad`, `m/s`, …).
+        unit: &'static str,
         /// Instant of the worst value, s.
         t: f64,
+    },
+    /// A joint's motion law is still moving at the end of the cycle, so the
+    /// cycle does not contain the whole move.
+    MotionPastCycle {
+        /// Joint number (from 1).
+        joint: usize,
+        /// Instant the law stops moving, s.
+        end: f64,
+        /// The cycle's duration T, s.
+        duration: f64,
     },
 }
 
@@ -218,10 +235,21 @@ impl fmt::Display for Warning {
                 quantity,
                 value,
                 bound,
+                unit,
                 t,
             } => write!(
                 f,
-                "joint {joint}: {quantity} reaches {value:.6} at t = {t:.6} s, past its limit {bound}"
+                "joint {joint}: {quantity} reaches {value:.6} {unit} at t = {t:.6} s, past its \
+                 limit {bound:.6} {unit}"
+            ),
+            Warning::MotionPastCycle {
+                joint,
+                end,
+                duration,
+            } => write!(
+                f,
+                "joint {joint}: its motion law moves until t = {end} s, after the end of the \
+                 cycle (T = {duration} s); the rest of the move is not analysed"
             ),
         }
     }
@@ -333,8 +361,8 @@ fn validate_joint(joint: &Joint) -> Result<(), ModelError> {
     finite("alpha", dh.alpha, "rad")?;
     let unit = joint.kind.unit();
     if let Some((lo, hi)) = joint.limits.q {
-        finite("limits.q[0]", lo, unit)?;
-        finite("limits.q[1]", hi, unit)?;
+        finite("limits.q[1]", lo, unit)?;
+        finite("limits.q[2]", hi, unit)?;
         if lo >= hi {
             return Err(ModelError::new(
                 "limits.q",
