@@ -12,10 +12,12 @@ use std::path::PathBuf;
 #[derive(Debug, Parser)]
 #[command(name = "linkload", version, propagate_version = true)]
 pub struct Cli {
+    /// What to do.
     #[command(subcommand)]
     pub command: Command,
 }
 
+/// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Validate a model file and print its overview: DH table, link lengths,
@@ -33,8 +35,9 @@ pub enum Command {
     ///
     /// Prints the extremes of F_u, F_v, F_w, M_u, M_v, M_w on every link with
     /// where (s) and when (t) they occur, and writes summary.json,
-    /// kinematics.csv and loads.csv into the output directory (docs/outputs.md
-    /// describes every column). Files appear only when the run succeeds.
+    /// kinematics.csv, loads.csv and the interactive report.html into the
+    /// output directory (docs/outputs.md describes every file). Files appear
+    /// only when the run succeeds.
     ///
     /// Example: linkload run examples/rrrrt.toml -o out/rrrrt --steps 72
     Run {
@@ -52,7 +55,96 @@ pub enum Command {
         /// Duration T of the cycle in seconds, instead of the file's.
         #[arg(long, value_name = "T", value_parser = positive_seconds, allow_hyphen_values = true)]
         duration: Option<f64>,
+        /// Report and figure options.
+        #[command(flatten)]
+        report: ReportArgs,
     },
+}
+
+/// Options of the report and the static figures.
+#[derive(Debug, clap::Args)]
+pub struct ReportArgs {
+    /// Do not write report.html.
+    #[arg(long)]
+    pub no_report: bool,
+    /// Open report.html in the default browser when the run is done.
+    #[arg(long, conflicts_with = "no_report")]
+    pub open: bool,
+    /// Factor on the automatic scale of the load diagrams (1: the largest
+    /// ordinate of the cycle is 15 % of the arm's reach).
+    #[arg(long, value_name = "F", default_value_t = 1.0, value_parser = positive_factor)]
+    pub diagram_scale: f64,
+    /// Plane of the F_u and M_u diagrams, which have no transverse direction:
+    /// `diagonal` (clear of F_v and F_w), `v` or `w`.
+    #[arg(long, value_name = "PLANE", default_value = "diagonal")]
+    pub axial_plane: AxialPlaneArg,
+    /// Also write static figures (arm with diagrams, loads along the links,
+    /// heat maps) for printed reports, as SVG or PNG.
+    #[arg(long, value_name = "FORMAT")]
+    pub figures: Option<FigureFormat>,
+    /// Step k whose instant the static figures show (default: the step of
+    /// the largest load of the cycle).
+    #[arg(long, value_name = "K")]
+    pub at_step: Option<usize>,
+    /// View of the arm in the static figures.
+    #[arg(long, value_name = "VIEW", default_value = "iso")]
+    pub view: ViewArg,
+}
+
+/// Plane of the axial diagrams.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum AxialPlaneArg {
+    /// Along (v + w)/√2 for F_u, (v − w)/√2 for M_u.
+    Diagonal,
+    /// Along the section's v axis.
+    V,
+    /// Along the section's w axis.
+    W,
+}
+
+/// Format of the static figures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FigureFormat {
+    /// Scalable vector graphics.
+    Svg,
+    /// Portable network graphics (raster).
+    Png,
+}
+
+/// A preset view of the arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ViewArg {
+    /// From the front: looking along +y₀.
+    Front,
+    /// From the side: looking along −x₀.
+    Side,
+    /// From above: looking down −z₀.
+    Top,
+    /// Isometric.
+    Iso,
+}
+
+impl ViewArg {
+    /// The name used in the report's URL and camera presets.
+    pub fn name(self) -> &'static str {
+        match self {
+            ViewArg::Front => "front",
+            ViewArg::Side => "side",
+            ViewArg::Top => "top",
+            ViewArg::Iso => "iso",
+        }
+    }
+}
+
+fn positive_factor(s: &str) -> Result<f64, String> {
+    let x: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!(
+            "the scale factor must be positive and finite, got {s}"
+        ))
+    }
 }
 
 fn positive_seconds(s: &str) -> Result<f64, String> {

@@ -7,6 +7,7 @@ pub mod kinematics;
 pub mod loads;
 pub mod model;
 pub mod motion;
+pub mod scene;
 
 /// A 3-vector of f64 (positions in m, velocities, forces, …; the unit is
 /// given where it is used).

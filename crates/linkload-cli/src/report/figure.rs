@@ -1,0 +1,608 @@
+//! Plotly figure descriptions built from the computed results: the animated
+//! 3D scene with the along-link panels, the heat maps over (s, t), and the
+//! extremes over time. Everything here is data (serde_json values); the page
+//! module only places them.
+
+use super::{MAX_FRAMES, Recording, Snapshot, stride};
+use linkload::scene::{self, AxialPlane, GlyphSizes, Mesh};
+use linkload::{LoadComponent, Model, Robot, Vec3, Workspace, section_s};
+use serde_json::{Value, json};
+
+/// Colours of the load diagrams, alternating from link to link as in the
+/// paper's figures (blue, magenta).
+pub const LINK_COLOURS: [&str; 2] = ["#1f3fd0", "#d020c8"];
+/// Colour of the link bodies (amber, so that it never mixes with a diagram).
+pub const BODY_COLOUR: &str = "#e39b2d";
+/// Colour of the joints, the base stand and the gripper.
+pub const HARDWARE_COLOUR: &str = "#4a4f57";
+
+/// Fraction of the arm's reach that the largest ordinate of the cycle spans
+/// at `--diagram-scale 1`.
+pub const DIAGRAM_FRACTION: f64 = 0.15;
+
+/// Options of the report that the user chooses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Factor on the automatic diagram scale.
+    pub diagram_scale: f64,
+    /// Plane of the F_u and M_u diagrams.
+    pub axial_plane: AxialPlane,
+}
+
+/// Ordinate scales, m of ordinate per unit of load.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// For the force intensities, m per (N/m).
+    pub force: f64,
+    /// For the moment intensities, m per (N·m/m).
+    pub moment: f64,
+}
+
+impl Scales {
+    /// The scale of component `c`.
+    pub fn of(&self, c: LoadComponent) -> f64 {
+        match c {
+            LoadComponent::Fu | LoadComponent::Fv | LoadComponent::Fw => self.force,
+            _ => self.moment,
+        }
+    }
+}
+
+/// Scales such that the largest ordinate over the recorded cycle is
+/// [`DIAGRAM_FRACTION`] of the reach, times `factor`.
+pub fn scales(robot: &Robot, recording: &Recording, factor: f64) -> Scales {
+    let reach = GlyphSizes::new(robot).reach;
+    let (mut f_max, mut m_max) = (0.0f64, 0.0f64);
+    for snap in &recording.snapshots {
+        for (loads, props) in snap.loads.iter().zip(robot.props()) {
+            for s in [0.0, props.length] {
+                f_max = f_max.max(loads.force_axes(s).amax());
+            }
+            m_max = m_max.max(loads.moment_axes.amax());
+        }
+    }
+    let scale = |max: f64| {
+        if max > 0.0 {
+            DIAGRAM_FRACTION * reach / max * factor
+        } else {
+            0.0
+        }
+    };
+    Scales {
+        force: scale(f_max),
+        moment: scale(m_max),
+    }
+}
+
+/// A short label of a component for legends: `F_u — longitudinal [N/m]`.
+pub fn label(c: LoadComponent) -> String {
+    let what = match c {
+        LoadComponent::Fu => "longitudinal",
+        LoadComponent::Fv => "transverse v",
+        LoadComponent::Fw => "transverse w",
+        LoadComponent::Mu => "torsional",
+        LoadComponent::Mv => "bending about v",
+        LoadComponent::Mw => "bending about w",
+    };
+    format!("{c} {what} [{}]", c.unit())
+}
+
+/// Rounds a coordinate (m) to 0.1 mm: plenty for a drawing, and it keeps
+/// the file small.
+fn coord(x: f64) -> Value {
+    json!((x * 1e4).round() / 1e4)
+}
+
+/// A user-given name made safe inside a plotly hover template (which is
+/// HTML and treats `%{…}` as a placeholder).
+fn page_text(name: &str) -> String {
+    super::page::escape(name).replace('%', "&#37;")
+}
+
+/// A value for hover labels and plots, with 6 significant digits.
+fn value(x: f64) -> Value {
+    if x == 0.0 || !x.is_finite() {
+        return json!(0.0);
+    }
+    let digits = 5 - x.abs().log10().floor() as i32;
+    let factor = 10f64.powi(digits.clamp(-300, 300));
+    json!((x * factor).round() / factor)
+}
+
+fn xyz(points: impl Iterator<Item = Option<Vec3>>) -> (Vec<Value>, Vec<Value>, Vec<Value>) {
+    let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
+    for p in points {
+        match p {
+            Some(p) => {
+                x.push(coord(p.x));
+                y.push(coord(p.y));
+                z.push(coord(p.z));
+            }
+            None => {
+                x.push(Value::Null);
+                y.push(Value::Null);
+                z.push(Value::Null);
+            }
+        }
+    }
+    (x, y, z)
+}
+
+/// The moving part of a mesh trace (its vertices).
+fn mesh_positions(mesh: &Mesh) -> Value {
+    let (x, y, z) = xyz(mesh.vertices.iter().map(|v| Some(*v)));
+    json!({ "x": x, "y": y, "z": z })
+}
+
+/// A complete mesh trace.
+fn mesh_trace(mesh: &Mesh, name: &str, colour: &str, group: &str) -> Value {
+    let mut t = mesh_positions(mesh);
+    let (i, j, k): (Vec<usize>, Vec<usize>, Vec<usize>) = (
+        mesh.triangles.iter().map(|t| t[0]).collect(),
+        mesh.triangles.iter().map(|t| t[1]).collect(),
+        mesh.triangles.iter().map(|t| t[2]).collect(),
+    );
+    let extra = json!({
+        "type": "mesh3d", "i": i, "j": j, "k": k, "name": name, "color": colour,
+        "flatshading": true, "showlegend": false, "hoverinfo": "name",
+        "lighting": { "ambient": 0.6, "diffuse": 0.55, "specular": 0.05, "roughness": 0.9 },
+        "meta": { "group": group }, "scene": "scene",
+    });
+    merge(&mut t, extra);
+    t
+}
+
+fn merge(target: &mut Value, extra: Value) {
+    if let (Value::Object(t), Value::Object(e)) = (target, extra) {
+        t.extend(e);
+    }
+}
+
+/// What the animated figure holds at one position: one entry per trace, in
+/// trace order.
+struct SceneAt {
+    traces: Vec<Value>,
+}
+
+/// Builds the traces of one position; `full` adds the static attributes
+/// (names, colours, topology) that only the initial figure needs.
+fn scene_at(
+    model: &Model,
+    snap: &Snapshot,
+    scales: &Scales,
+    options: &Options,
+    full: bool,
+) -> SceneAt {
+    let robot = model.robot();
+    let sections = model.cycle().sections;
+    let sizes = GlyphSizes::new(robot);
+    let mut ws = Workspace::new(robot);
+    ws.joints.clone_from(&snap.joints);
+    ws.frames.clone_from(&snap.frames);
+    ws.loads.clone_from(&snap.loads);
+    let mut traces = Vec::new();
+    let n = robot.dof();
+    let mesh = |m: Mesh, name: String, colour: &str, group: &str| {
+        if full {
+            mesh_trace(&m, &name, colour, group)
+        } else {
+            mesh_positions(&m)
+        }
+    };
+    for (i, link) in robot.links().iter().enumerate() {
+        let m = scene::link_mesh(robot, &ws, i, 24);
+        traces.push(mesh(
+            m,
+            format!("link {} ({})", i + 1, link.name),
+            BODY_COLOUR,
+            "arm",
+        ));
+    }
+    for i in 0..n {
+        let m = scene::joint_mesh(robot, &ws, i, &sizes);
+        traces.push(mesh(m, format!("joint {}", i + 1), HARDWARE_COLOUR, "arm"));
+    }
+    traces.push(mesh(
+        scene::gripper_mesh(robot, &ws, &sizes),
+        "gripper".into(),
+        HARDWARE_COLOUR,
+        "arm",
+    ));
+    // Connectors between centerlines and joints.
+    let pieces = scene::connectors(robot, &ws);
+    let (x, y, z) = xyz(pieces.iter().flat_map(|(a, b)| [Some(*a), Some(*b), None]));
+    let mut connectors = json!({ "x": x, "y": y, "z": z });
+    if full {
+        merge(
+            &mut connectors,
+            json!({ "type": "scatter3d", "mode": "lines", "name": "connectors",
+                     "line": { "color": HARDWARE_COLOUR, "width": 5 }, "hoverinfo": "skip",
+                     "showlegend": false, "meta": { "group": "arm" }, "scene": "scene" }),
+        );
+    }
+    traces.push(connectors);
+    // DH frame triads, hidden until asked for.
+    let triad = 0.08 * sizes.reach;
+    for (axis, colour, name) in [
+        (0, "#c0392b", "x"),
+        (1, "#27ae60", "y"),
+        (2, "#2c3e50", "z"),
+    ] {
+        let points = std::iter::once(FrameOrigin::Base)
+            .chain((0..n).map(FrameOrigin::Link))
+            .flat_map(|f| {
+                let (o, r) = match f {
+                    FrameOrigin::Base => (Vec3::zeros(), linkload::Mat3::identity()),
+                    FrameOrigin::Link(i) => (ws.frames[i].origin_base, ws.frames[i].rotation_base),
+                };
+                [Some(o), Some(o + r.column(axis) * triad), None]
+            });
+        let (x, y, z) = xyz(points);
+        let mut t = json!({ "x": x, "y": y, "z": z });
+        if full {
+            merge(
+                &mut t,
+                json!({ "type": "scatter3d", "mode": "lines", "name": format!("DH frames: {name} axes"),
+                         "legendgroup": "frames", "showlegend": axis == 0,
+                         "legendgrouptitle": { "text": "DH frames" },
+                         "visible": "legendonly", "line": { "color": colour, "width": 6 },
+                         "hoverinfo": "skip", "meta": { "group": "frames" }, "scene": "scene" }),
+            );
+        }
+        traces.push(t);
+    }
+    // Load diagrams: ordinates with hatching, then the curve through the tips.
+    for c in LoadComponent::ALL {
+        for (i, link) in robot.links().iter().enumerate() {
+            let d = scene::diagram(
+                robot,
+                &ws,
+                i,
+                c,
+                sections,
+                scales.of(c),
+                options.axial_plane,
+            );
+            let hatch = d
+                .base
+                .iter()
+                .zip(&d.tips)
+                .flat_map(|(b, t)| [Some(*b), Some(*t), None]);
+            let curve = d.tips.iter().map(|t| Some(*t));
+            let (x, y, z) = xyz(hatch.chain(curve));
+            // Hover data per point: [s, value]; the separators carry none.
+            let point = |k: usize| json!([coord(d.s[k]), value(d.values[k])]);
+            let custom: Vec<Value> = (0..d.s.len())
+                .flat_map(|k| [point(k), point(k), Value::Null])
+                .chain((0..d.s.len()).map(point))
+                .collect();
+            let hover = format!(
+                "link {} ({})<br>s = %{{customdata[0]}} m, t = {} s<br>{c} = %{{customdata[1]}} {}<extra></extra>",
+                i + 1,
+                page_text(&link.name),
+                value(snap.t),
+                c.unit()
+            );
+            let mut t =
+                json!({ "x": x, "y": y, "z": z, "customdata": custom, "hovertemplate": hover });
+            if full {
+                merge(
+                    &mut t,
+                    json!({ "type": "scatter3d", "mode": "lines", "name": label(c),
+                             "legendgroup": c.key(), "showlegend": i == 0,
+                             "visible": default_visible(c),
+                             "line": { "color": LINK_COLOURS[i % 2], "width": 3 },
+                             "meta": { "group": c.key() }, "scene": "scene" }),
+                );
+            }
+            traces.push(t);
+        }
+    }
+    // Along-link panels for the current instant, one row per component.
+    for (row, c) in LoadComponent::ALL.iter().enumerate() {
+        for (i, props) in robot.props().iter().enumerate() {
+            let s: Vec<Value> = (0..sections)
+                .map(|j| coord(section_s(props.length, sections, j)))
+                .collect();
+            let y: Vec<Value> = (0..sections)
+                .map(|j| value(c.value(&ws.loads[i], section_s(props.length, sections, j))))
+                .collect();
+            let mut t = json!({ "x": s, "y": y });
+            if full {
+                merge(
+                    &mut t,
+                    json!({ "type": "scatter", "mode": "lines", "name": format!("link {}", i + 1),
+                             "legendgroup": c.key(), "showlegend": false,
+                             "visible": default_visible(*c),
+                             "xaxis": format!("x{}", row + 2), "yaxis": format!("y{}", row + 2),
+                             "line": { "color": LINK_COLOURS[i % 2], "width": 2 },
+                             "hovertemplate": format!("link {}: s = %{{x}} m, {c} = %{{y}} {}<extra></extra>", i + 1, c.unit()),
+                             "meta": { "group": c.key() } }),
+                );
+            }
+            traces.push(t);
+        }
+    }
+    SceneAt { traces }
+}
+
+enum FrameOrigin {
+    Base,
+    Link(usize),
+}
+
+/// Which load types show when the report opens (the others are a legend
+/// click away).
+pub fn default_visible(c: LoadComponent) -> Value {
+    match c {
+        LoadComponent::Fu | LoadComponent::Fv | LoadComponent::Fw | LoadComponent::Mu => {
+            json!(true)
+        }
+        _ => json!("legendonly"),
+    }
+}
+
+/// Axis ranges of the 3D view: one cube around everything the cycle
+/// reaches, so that scales are equal and nothing jumps from frame to frame.
+fn scene_box(
+    model: &Model,
+    shown: &[&Snapshot],
+    scales: &Scales,
+    options: &Options,
+) -> (Vec3, f64) {
+    let mut lo = Vec3::repeat(f64::INFINITY);
+    let mut hi = Vec3::repeat(f64::NEG_INFINITY);
+    let robot = model.robot();
+    let sizes = GlyphSizes::new(robot);
+    let mut grow = |p: &Vec3| {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    };
+    scene::base_mesh(&sizes).vertices.iter().for_each(&mut grow);
+    for snap in shown {
+        let mut ws = Workspace::new(robot);
+        ws.frames.clone_from(&snap.frames);
+        ws.loads.clone_from(&snap.loads);
+        for i in 0..robot.dof() {
+            scene::link_mesh(robot, &ws, i, 8)
+                .vertices
+                .iter()
+                .for_each(&mut grow);
+            scene::joint_mesh(robot, &ws, i, &sizes)
+                .vertices
+                .iter()
+                .for_each(&mut grow);
+            for c in LoadComponent::ALL {
+                let d = scene::diagram(robot, &ws, i, c, 2, scales.of(c), options.axial_plane);
+                d.tips.iter().for_each(&mut grow);
+            }
+        }
+        scene::gripper_mesh(robot, &ws, &sizes)
+            .vertices
+            .iter()
+            .for_each(&mut grow);
+    }
+    let centre = (lo + hi) / 2.0;
+    let half = ((hi - lo).amax() / 2.0) * 1.05;
+    (centre, half.max(1e-3))
+}
+
+/// Camera positions of the preset views.
+pub fn camera(view: &str) -> Value {
+    let eye = match view {
+        "front" => json!({ "x": 0.0, "y": -2.2, "z": 0.2 }),
+        "side" => json!({ "x": 2.2, "y": 0.0, "z": 0.2 }),
+        "top" => json!({ "x": 0.0, "y": 0.0, "z": 2.4 }),
+        _ => json!({ "x": 1.5, "y": -1.5, "z": 1.0 }),
+    };
+    let up = if view == "top" {
+        json!({ "x": 0.0, "y": 1.0, "z": 0.0 })
+    } else {
+        json!({ "x": 0.0, "y": 0.0, "z": 1.0 })
+    };
+    json!({ "eye": eye, "up": up, "center": { "x": 0, "y": 0, "z": 0 } })
+}
+
+/// The names of the preset views.
+pub const VIEWS: [&str; 4] = ["iso", "front", "side", "top"];
+
+fn title(t: f64) -> String {
+    format!("Distributed self-weight loads at t = {t:.3} s")
+}
+
+/// The animated figure: `{data, layout, frames}` for `Plotly.newPlot`.
+pub fn animated(model: &Model, recording: &Recording, options: &Options) -> Value {
+    let scales = scales(model.robot(), recording, options.diagram_scale);
+    let every = stride(recording.snapshots.len(), MAX_FRAMES);
+    let last = recording.snapshots.len() - 1;
+    let shown: Vec<&Snapshot> = recording
+        .snapshots
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| k % every == 0 || *k == last)
+        .map(|(_, s)| s)
+        .collect();
+    let data = scene_at(model, shown[0], &scales, options, true).traces;
+    // Every trace moves except none: the base stand is added after the frames' traces.
+    let moving: Vec<usize> = (0..data.len()).collect();
+    let frames: Vec<Value> = shown
+        .iter()
+        .map(|snap| {
+            json!({ "name": snap.step.to_string(),
+                     "data": scene_at(model, snap, &scales, options, false).traces,
+                     "traces": moving,
+                     "layout": { "title": { "text": title(snap.t) } } })
+        })
+        .collect();
+    let sizes = GlyphSizes::new(model.robot());
+    let mut data = data;
+    data.push(mesh_trace(
+        &scene::base_mesh(&sizes),
+        "base",
+        HARDWARE_COLOUR,
+        "arm",
+    ));
+
+    let (centre, half) = scene_box(model, &shown, &scales, options);
+    let range = |c: f64| json!([c - half, c + half]);
+    let axis = |title: &str, c: f64| {
+        json!({ "title": { "text": title }, "range": range(c), "autorange": false,
+                 "backgroundcolor": "#f4f6f8", "showbackground": true })
+    };
+    let slider_steps: Vec<Value> = shown
+        .iter()
+        .map(|snap| {
+            json!({ "label": format!("{:.3}", snap.t), "method": "animate",
+                     "args": [[snap.step.to_string()],
+                              { "mode": "immediate", "frame": { "duration": 0, "redraw": true },
+                                "transition": { "duration": 0 } }] })
+        })
+        .collect();
+    let frame_ms = (model.cycle().duration * 1000.0 / shown.len().max(1) as f64).clamp(30.0, 500.0);
+    let views: Vec<Value> = VIEWS
+        .iter()
+        .map(|v| json!({ "label": v, "method": "relayout", "args": ["scene.camera", camera(v)] }))
+        .collect();
+    let mut layout = json!({
+        "title": { "text": title(shown[0].t) },
+        "height": 760,
+        "margin": { "l": 10, "r": 10, "t": 60, "b": 10 },
+        "showlegend": true,
+        "legend": { "x": 0.0, "y": 1.0, "groupclick": "togglegroup", "bgcolor": "rgba(255,255,255,0.7)" },
+        "scene": {
+            "domain": { "x": [0.0, 0.62], "y": [0.12, 1.0] },
+            "aspectmode": "cube",
+            "xaxis": axis("x₀ [m]", centre.x),
+            "yaxis": axis("y₀ [m]", centre.y),
+            "zaxis": axis("z₀ [m]", centre.z),
+            "camera": camera("iso"),
+        },
+        "sliders": [{ "active": 0, "steps": slider_steps, "x": 0.0, "len": 0.62, "y": 0.08,
+                      "currentvalue": { "prefix": "t [s] = ", "visible": true } }],
+        "updatemenus": [
+            { "type": "buttons", "direction": "left", "x": 0.0, "y": 0.0, "xanchor": "left", "yanchor": "top",
+              "buttons": [
+                { "label": "▶ play", "method": "animate",
+                  "args": [Value::Null, { "mode": "immediate", "fromcurrent": true,
+                                          "frame": { "duration": frame_ms, "redraw": true },
+                                          "transition": { "duration": 0 } }] },
+                { "label": "❚❚ pause", "method": "animate",
+                  "args": [[Value::Null], { "mode": "immediate", "frame": { "duration": 0, "redraw": false },
+                                            "transition": { "duration": 0 } }] } ] },
+            { "type": "buttons", "direction": "left", "x": 0.3, "y": 0.0, "xanchor": "left", "yanchor": "top",
+              "buttons": views },
+        ],
+        "annotations": [{ "text": format!(
+            "ordinates: 1 m = {} N/m (forces), {} N·m/m (moments); F_u along (v+w)/√2, M_u along (v−w)/√2 unless chosen otherwise",
+            value(1.0 / scales.force.max(f64::MIN_POSITIVE)), value(1.0 / scales.moment.max(f64::MIN_POSITIVE))),
+            "showarrow": false, "x": 0.0, "y": 1.04, "xref": "paper", "yref": "paper", "xanchor": "left",
+            "font": { "size": 11 } }],
+    });
+    if options.axial_plane != AxialPlane::Diagonal {
+        let plane = if options.axial_plane == AxialPlane::V {
+            "v"
+        } else {
+            "w"
+        };
+        layout["annotations"][0]["text"] = json!(format!(
+            "ordinates: 1 m = {} N/m (forces), {} N·m/m (moments); F_u and M_u along {plane}",
+            value(1.0 / scales.force.max(f64::MIN_POSITIVE)),
+            value(1.0 / scales.moment.max(f64::MIN_POSITIVE))
+        ));
+    }
+    // The along-link panels: six rows on the right.
+    let rows = LoadComponent::ALL.len();
+    let gap = 0.025;
+    let height = (1.0 - gap * (rows as f64 - 1.0)) / rows as f64;
+    for (row, c) in LoadComponent::ALL.iter().enumerate() {
+        let top = 1.0 - row as f64 * (height + gap);
+        let key = row + 2;
+        layout[format!("xaxis{key}")] = json!({ "domain": [0.7, 1.0], "anchor": format!("y{key}"),
+            "title": { "text": if row + 1 == rows { "s [m]" } else { "" } }, "zeroline": true });
+        layout[format!("yaxis{key}")] = json!({ "domain": [top - height, top], "anchor": format!("x{key}"),
+            "title": { "text": format!("{c}"), "font": { "size": 11 } }, "zeroline": true });
+    }
+    json!({ "data": data, "layout": layout, "frames": frames })
+}
+
+/// The heat map of component `c`: one panel per link, s across and t up.
+pub fn heatmap(model: &Model, recording: &Recording, c: LoadComponent) -> Value {
+    let robot = model.robot();
+    let sections = model.cycle().sections;
+    let n = robot.dof();
+    let times: Vec<Value> = recording.snapshots.iter().map(|s| value(s.t)).collect();
+    let mut data = Vec::new();
+    let mut layout = json!({
+        "title": { "text": format!("{} over the section s and the instant t", label(c)) },
+        "height": 340, "margin": { "l": 60, "r": 20, "t": 50, "b": 45 },
+    });
+    let width = 1.0 / n as f64;
+    for (i, props) in robot.props().iter().enumerate() {
+        let s: Vec<Value> = (0..sections)
+            .map(|j| coord(section_s(props.length, sections, j)))
+            .collect();
+        let z: Vec<Vec<Value>> = recording
+            .snapshots
+            .iter()
+            .map(|snap| {
+                (0..sections)
+                    .map(|j| value(c.value(&snap.loads[i], section_s(props.length, sections, j))))
+                    .collect()
+            })
+            .collect();
+        let key = if i == 0 {
+            String::new()
+        } else {
+            (i + 1).to_string()
+        };
+        data.push(json!({
+            "type": "heatmap", "x": s, "y": times, "z": z, "zmid": 0.0, "colorscale": "RdBu",
+            "reversescale": true, "showscale": i + 1 == n,
+            "xaxis": format!("x{key}"), "yaxis": format!("y{key}"),
+            "hovertemplate": format!("link {}<br>s = %{{x}} m<br>t = %{{y}} s<br>{c} = %{{z}} {}<extra></extra>", i + 1, c.unit()),
+        }));
+        let lo = i as f64 * width;
+        layout[format!("xaxis{key}")] = json!({ "domain": [lo + 0.01, lo + width - 0.02],
+            "title": { "text": format!("link {}: s [m]", i + 1) }, "anchor": format!("y{key}") });
+        layout[format!("yaxis{key}")] = json!({ "title": { "text": if i == 0 { "t [s]" } else { "" } },
+            "anchor": format!("x{key}") });
+    }
+    json!({ "data": data, "layout": layout })
+}
+
+/// Each link's largest and smallest value of component `c` along its length,
+/// over time.
+pub fn extremes_over_time(model: &Model, recording: &Recording, c: LoadComponent) -> Value {
+    let robot = model.robot();
+    let times: Vec<Value> = recording.snapshots.iter().map(|s| value(s.t)).collect();
+    let mut data = Vec::new();
+    for (i, props) in robot.props().iter().enumerate() {
+        // F is affine in s, M uniform: the extremes along the link are at its ends.
+        let ends = |snap: &Snapshot| {
+            let a = c.value(&snap.loads[i], 0.0);
+            let b = c.value(&snap.loads[i], props.length);
+            (a.min(b), a.max(b))
+        };
+        let (lo, hi): (Vec<Value>, Vec<Value>) = recording
+            .snapshots
+            .iter()
+            .map(|snap| {
+                let (lo, hi) = ends(snap);
+                (value(lo), value(hi))
+            })
+            .unzip();
+        for (name, ys, dash) in [("max", hi, "solid"), ("min", lo, "dot")] {
+            data.push(json!({
+                "type": "scatter", "mode": "lines", "x": times, "y": ys,
+                "name": format!("link {} {name}", i + 1),
+                "line": { "color": LINK_COLOURS[i % 2], "dash": dash, "width": 2 },
+            }));
+        }
+    }
+    json!({ "data": data, "layout": {
+        "title": { "text": format!("{}: largest and smallest along each link, over the cycle", label(c)) },
+        "height": 320, "margin": { "l": 60, "r": 20, "t": 50, "b": 45 },
+        "xaxis": { "title": { "text": "t [s]" } },
+        "yaxis": { "title": { "text": format!("{c} [{}]", c.unit()) }, "zeroline": true },
+    } })
+}

@@ -1,0 +1,82 @@
+//! The interactive HTML report (SPEC §7): the moving 3D arm with its load
+//! diagrams, the loads along each link at the current instant, heat maps
+//! over (s, t), extremes over time, and the summary tables. One
+//! self-contained file: plotly.js is embedded and the page's security policy
+//! forbids every network request.
+//!
+//! [`Recording`] keeps what the report needs while the cycle runs;
+//! [`figure`] turns it into plotly figure descriptions; [`page`] writes the
+//! HTML around them.
+
+pub mod figure;
+pub mod page;
+
+use linkload::{FrameState, JointState, LinkLoads, Model, Sample};
+
+/// Most positions the animation holds; longer cycles are thinned evenly
+/// (always keeping the first and last position).
+pub const MAX_FRAMES: usize = 181;
+
+/// Most instants a heat map holds; longer cycles are thinned the same way.
+pub const MAX_HEATMAP_ROWS: usize = 721;
+
+/// One recorded position of the cycle.
+#[derive(Debug, Clone)]
+pub struct Snapshot {
+    /// Step k.
+    pub step: usize,
+    /// Instant t_k, s.
+    pub t: f64,
+    /// Joint states.
+    pub joints: Vec<JointState>,
+    /// Frame states.
+    pub frames: Vec<FrameState>,
+    /// Distributed loads of each link.
+    pub loads: Vec<LinkLoads>,
+}
+
+/// The positions the report shows, kept while the cycle runs.
+#[derive(Debug, Clone, Default)]
+pub struct Recording {
+    /// Recorded positions, in step order.
+    pub snapshots: Vec<Snapshot>,
+    stride: usize,
+    last_step: usize,
+}
+
+/// Every how many steps a position is kept so that at most `limit` of the
+/// `positions` remain.
+pub fn stride(positions: usize, limit: usize) -> usize {
+    positions.div_ceil(limit.max(2) - 1).max(1)
+}
+
+impl Recording {
+    /// A recording for `model`, thinned to [`MAX_HEATMAP_ROWS`] positions.
+    pub fn new(model: &Model) -> Recording {
+        let positions = model.cycle().positions();
+        Recording {
+            snapshots: Vec::new(),
+            stride: stride(positions, MAX_HEATMAP_ROWS),
+            last_step: model.cycle().steps,
+        }
+    }
+
+    /// Keeps `sample` if it falls on the stride (the last step always does).
+    pub fn record(&mut self, sample: &Sample<'_>) {
+        if sample.step.is_multiple_of(self.stride) || sample.step == self.last_step {
+            let ws = sample.workspace;
+            self.snapshots.push(Snapshot {
+                step: sample.step,
+                t: sample.t,
+                joints: ws.joints.clone(),
+                frames: ws.frames.clone(),
+                loads: ws.loads.clone(),
+            });
+        }
+    }
+
+    /// Every how many steps the recording kept a position.
+    pub fn stride(&self) -> usize {
+        self.stride
+    }
+}

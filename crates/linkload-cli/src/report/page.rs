@@ -1,0 +1,313 @@
+//! The report page: plotly.js, the figure descriptions as JSON, the summary
+//! tables, and a short script that draws the figures and applies the view
+//! asked for in the URL (`report.html#step=18&show=f_u,f_v&view=front&frames=on`).
+
+use super::Recording;
+use super::figure::{self, Options, VIEWS};
+use crate::output::table::num;
+use linkload::{CycleSummary, LoadComponent, Model, Shape};
+use serde_json::{Value, json};
+use std::fmt::Write as _;
+use std::io;
+
+/// The page's security policy: scripts and styles only from the page itself,
+/// no connection, no fetch, no image or font from anywhere else.
+const CSP: &str = "default-src 'none'; script-src 'unsafe-inline' 'unsafe-eval'; \
+                   style-src 'unsafe-inline'; img-src data: blob:; font-src data:; worker-src blob:";
+
+/// plotly.js, as the `plotly` crate embeds it (its MathJax, which the report
+/// does not use, is left out).
+fn plotly_js() -> String {
+    let sources = plotly::Plot::offline_js_sources();
+    let end = sources
+        .find("</script>")
+        .map_or(sources.len(), |i| i + "</script>".len());
+    sources[..end].to_owned()
+}
+
+/// Escapes text for HTML.
+pub fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for ch in text.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// JSON that can sit inside a `<script>` element.
+fn script_json(value: &Value) -> String {
+    value.to_string().replace("</", "<\\/")
+}
+
+const STYLE: &str = r#"
+body { font-family: system-ui, -apple-system, "Segoe UI", sans-serif; margin: 0 1.5rem 2rem; color: #1d232a; }
+h1 { font-size: 1.4rem; margin: 1rem 0 0.2rem; }
+h2 { font-size: 1.1rem; margin: 1.6rem 0 0.4rem; border-bottom: 1px solid #d5dae0; }
+p.lead { margin: 0 0 0.6rem; color: #4a535d; }
+table { border-collapse: collapse; font-size: 0.85rem; margin: 0.4rem 0 1rem; }
+th, td { border: 1px solid #d5dae0; padding: 0.15rem 0.5rem; text-align: right; }
+th { background: #eef1f4; }
+td.text, th.text { text-align: left; }
+.warnings li { color: #8a4b00; }
+#scene { width: 100%; height: 760px; }
+.figure { width: 100%; }
+"#;
+
+/// The script run once the data is in place: it draws every figure, then
+/// applies the URL's options and writes a status line (used by the browser
+/// tests) into `#linkload-status`.
+const SCRIPT: &str = r#"
+(function () {
+  const status = window.__linkload;
+  const figs = JSON.parse(document.getElementById('linkload-data').textContent);
+  const config = { responsive: true, displaylogo: false };
+  const scene = document.getElementById('scene');
+  const loads = figs.components;
+  function applyHash(gd) {
+    const params = new URLSearchParams(window.location.hash.slice(1));
+    const steps = [];
+    if (params.has('show') || params.has('frames')) {
+      const show = new Set((params.get('show') || '').split(',').filter(Boolean));
+      const showFrames = params.get('frames') === 'on';
+      const visible = [], indices = [];
+      gd.data.forEach(function (trace, index) {
+        const group = trace.meta && trace.meta.group;
+        if (params.has('show') && loads.indexOf(group) >= 0) {
+          visible.push(show.has(group) ? true : 'legendonly'); indices.push(index);
+        } else if (group === 'frames' && params.has('frames')) {
+          visible.push(showFrames ? true : 'legendonly'); indices.push(index);
+        }
+      });
+      if (indices.length) steps.push(function () { return Plotly.restyle(gd, { visible: visible }, indices); });
+    }
+    if (params.has('view') && figs.cameras[params.get('view')]) {
+      steps.push(function () { return Plotly.relayout(gd, { 'scene.camera': figs.cameras[params.get('view')] }); });
+    }
+    if (params.has('step')) {
+      const name = params.get('step');
+      const index = figs.frameNames.indexOf(name);
+      if (index < 0) {
+        status.errors.push('no frame for step ' + name + '; the animation holds steps ' + figs.frameNames.join(', '));
+      } else {
+        steps.push(function () {
+          return Plotly.animate(gd, [name], { mode: 'immediate', frame: { duration: 0, redraw: true }, transition: { duration: 0 } })
+            .then(function () { return Plotly.relayout(gd, { 'sliders[0].active': index }); });
+        });
+      }
+    }
+    return steps.reduce(function (p, step) { return p.then(step); }, Promise.resolve());
+  }
+  function finish(ok) {
+    status.ready = ok;
+    status.resources = performance.getEntriesByType('resource').map(function (r) { return r.name; });
+    document.getElementById('linkload-status').textContent = JSON.stringify(status);
+  }
+  const drawn = [Plotly.newPlot(scene, figs.animated.data, figs.animated.layout, config)
+    .then(function (gd) { return Plotly.addFrames(gd, figs.animated.frames).then(function () { return gd; }); })
+    .then(applyHash)];
+  Object.keys(figs.others).forEach(function (id) {
+    drawn.push(Plotly.newPlot(id, figs.others[id].data, figs.others[id].layout, config));
+  });
+  Promise.all(drawn).then(function () { finish(true); })
+    .catch(function (e) { status.errors.push(String(e && e.stack || e)); finish(false); });
+})();
+"#;
+
+/// Writes the whole report for a finished cycle.
+pub fn write(
+    out: &mut impl io::Write,
+    model: &Model,
+    name: &str,
+    summary: &CycleSummary,
+    recording: &Recording,
+    options: &Options,
+) -> io::Result<()> {
+    let animated = figure::animated(model, recording, options);
+    let frame_names: Vec<Value> = animated["frames"]
+        .as_array()
+        .map(|f| f.iter().map(|x| x["name"].clone()).collect())
+        .unwrap_or_default();
+    let mut others = serde_json::Map::new();
+    for c in LoadComponent::ALL {
+        others.insert(
+            format!("heat-{}", c.key()),
+            figure::heatmap(model, recording, c),
+        );
+        others.insert(
+            format!("time-{}", c.key()),
+            figure::extremes_over_time(model, recording, c),
+        );
+    }
+    let cameras: serde_json::Map<String, Value> = VIEWS
+        .iter()
+        .map(|v| (v.to_string(), figure::camera(v)))
+        .collect();
+    let data = json!({
+        "animated": animated,
+        "others": others,
+        "frameNames": frame_names,
+        "cameras": cameras,
+        "components": LoadComponent::ALL.iter().map(|c| c.key()).collect::<Vec<_>>(),
+    });
+
+    let cycle = model.cycle();
+    let mut html = String::with_capacity(6 << 20);
+    let _ = write!(
+        html,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta http-equiv=\"Content-Security-Policy\" content=\"{CSP}\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <title>linkload — {}</title>\n<style>{STYLE}</style>\n\
+         <script>window.__linkload = {{ ready: false, errors: [], violations: [] }};\n\
+         window.addEventListener('error', function (e) {{ window.__linkload.errors.push(String(e.message)); }});\n\
+         window.addEventListener('unhandledrejection', function (e) {{ window.__linkload.errors.push(String(e.reason)); }});\n\
+         document.addEventListener('securitypolicyviolation', function (e) {{ window.__linkload.violations.push(e.violatedDirective + ' ' + e.blockedURI); }});\n\
+         </script>\n{}\n</head>\n<body>\n",
+        escape(name),
+        plotly_js()
+    );
+    let _ = write!(
+        html,
+        "<h1>{}</h1>\n<p class=\"lead\">Distributed dynamic loads induced by the links' own mass. \
+         Cycle T = {} s, K = {} steps ({} positions), N = {} sections per link. \
+         Drag to rotate, scroll to zoom; the slider and ▶ move the arm through the cycle; \
+         click a load type in the legend to hide or show it.</p>\n\
+         <div id=\"scene\"></div>\n",
+        escape(name),
+        num(cycle.duration, 6),
+        cycle.steps,
+        cycle.positions(),
+        cycle.sections
+    );
+    if recording.stride() > 1 || frame_names.len() < recording.snapshots.len() {
+        let _ = writeln!(
+            html,
+            "<p class=\"lead\">This cycle has {} positions: the animation shows {} of them and the \
+             plots below {}, evenly spaced (the tables and the output files hold every position).</p>",
+            cycle.positions(),
+            frame_names.len(),
+            recording.snapshots.len()
+        );
+    }
+    html.push_str("<h2>Extremes over the cycle</h2>\n");
+    extremes_table(&mut html, model, summary);
+    if !summary.warnings.is_empty() {
+        html.push_str("<h2>Warnings</h2>\n<ul class=\"warnings\">\n");
+        for w in &summary.warnings {
+            let _ = writeln!(html, "<li>{}</li>", escape(&w.to_string()));
+        }
+        html.push_str("</ul>\n");
+    }
+    html.push_str("<h2>Loads over the section and the instant</h2>\n");
+    for c in LoadComponent::ALL {
+        let _ = writeln!(html, "<div class=\"figure\" id=\"heat-{}\"></div>", c.key());
+    }
+    html.push_str("<h2>Extremes along each link over time</h2>\n");
+    for c in LoadComponent::ALL {
+        let _ = writeln!(html, "<div class=\"figure\" id=\"time-{}\"></div>", c.key());
+    }
+    html.push_str("<h2>Model</h2>\n");
+    model_table(&mut html, model);
+    let _ = write!(
+        html,
+        "<pre id=\"linkload-status\" hidden></pre>\n\
+         <script type=\"application/json\" id=\"linkload-data\">{}</script>\n\
+         <script>{SCRIPT}</script>\n</body>\n</html>\n",
+        script_json(&data)
+    );
+    out.write_all(html.as_bytes())
+}
+
+fn extremes_table(html: &mut String, model: &Model, summary: &CycleSummary) {
+    html.push_str(
+        "<table>\n<tr><th class=\"text\">link</th><th class=\"text\">load</th>\
+         <th>min</th><th>s [m]</th><th>t [s]</th><th>max</th><th>s [m]</th><th>t [s]</th></tr>\n",
+    );
+    for (i, link) in model.robot().links().iter().enumerate() {
+        for c in LoadComponent::ALL {
+            let r = summary.envelope.range(i, c);
+            let _ = writeln!(
+                html,
+                "<tr><td class=\"text\">{} ({})</td><td class=\"text\">{c} [{}]</td>\
+                 <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                i + 1,
+                escape(&link.name),
+                c.unit(),
+                num(r.min.value, 6),
+                num(r.min.s, 4),
+                num(r.min.t, 4),
+                num(r.max.value, 6),
+                num(r.max.s, 4),
+                num(r.max.t, 4)
+            );
+        }
+    }
+    html.push_str("</table>\n");
+}
+
+fn model_table(html: &mut String, model: &Model) {
+    let robot = model.robot();
+    html.push_str(
+        "<table>\n<tr><th>i</th><th class=\"text\">name</th><th class=\"text\">joint</th>\
+         <th>θ [rad]</th><th>d [m]</th><th>a [m]</th><th>α [rad]</th><th>L [m]</th>\
+         <th class=\"text\">section [m]</th><th>area [m²]</th><th>μ [kg/m]</th><th>mass [kg]</th>\
+         <th class=\"text\">material</th><th class=\"text\">motion</th></tr>\n",
+    );
+    for (i, ((link, p), law)) in robot
+        .links()
+        .iter()
+        .zip(robot.props())
+        .zip(model.motion())
+        .enumerate()
+    {
+        let dh = &link.joint.dh;
+        let section = match link.body.shape {
+            Shape::Rectangle { h, b } => format!("rectangle {} × {}", num(h, 4), num(b, 4)),
+            Shape::HollowRectangle { h, b, t } => {
+                format!(
+                    "hollow rectangle {} × {}, t {}",
+                    num(h, 4),
+                    num(b, 4),
+                    num(t, 4)
+                )
+            }
+            Shape::Circle { d } => format!("circle ⌀{}", num(d, 4)),
+            Shape::Tube { d, t } => format!("tube ⌀{}, t {}", num(d, 4), num(t, 4)),
+        };
+        let _ = writeln!(
+            html,
+            "<tr><td>{}</td><td class=\"text\">{}</td><td class=\"text\">{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td class=\"text\">{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td class=\"text\">{}</td><td class=\"text\">{}</td></tr>",
+            i + 1,
+            escape(&link.name),
+            link.joint.kind.name(),
+            num(dh.theta, 6),
+            num(dh.d, 6),
+            num(dh.a, 6),
+            num(dh.alpha, 6),
+            num(p.length, 6),
+            section,
+            num(p.area, 5),
+            num(p.mass_per_length, 5),
+            num(p.mass, 5),
+            escape(&link.body.material.name),
+            law.name()
+        );
+    }
+    let _ = writeln!(
+        html,
+        "</table>\n<p>Total mass of the links: {} kg. Gravity ({}, {}, {}) m/s².</p>",
+        num(robot.total_mass(), 6),
+        num(robot.gravity().x, 4),
+        num(robot.gravity().y, 4),
+        num(robot.gravity().z, 4)
+    );
+}
