@@ -38,7 +38,8 @@ fn main() -> ExitCode {
 fn check(path: &Path) -> anyhow::Result<()> {
     let loaded = load(path)?;
     // Sampling the cycle, without writing anything, finds the joint limits passed.
-    let summary = run_cycle(&loaded.model, |_| Ok::<(), io::Error>(()))?;
+    let summary = run_cycle(&loaded.model, |_| Ok::<(), io::Error>(()))
+        .map_err(|e| run::cycle_error(e, path))?;
     let mut out = io::stdout().lock();
     output::table::overview(
         &mut out,

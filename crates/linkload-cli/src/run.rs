@@ -9,7 +9,7 @@ use crate::{load, output, report};
 
 use anyhow::Context as _;
 use linkload::scene::AxialPlane;
-use linkload::{Cycle, run_cycle};
+use linkload::{Cycle, CycleError, run_cycle};
 use std::io::{self, Write as _};
 use std::path::PathBuf;
 
@@ -105,7 +105,7 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         }
         Ok(())
     })
-    .context("writing the per-sample files")?;
+    .map_err(|e| cycle_error(e, &config.model))?;
     kinematics.finish()?.flush()?;
     loads.finish()?.flush()?;
     let mut json = outputs
@@ -151,6 +151,15 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         open_in_browser(report, &mut out)?;
     }
     Ok(())
+}
+
+/// A failed cycle as the user should read it: a writer's failure, or the
+/// model's numbers, named by its file.
+pub fn cycle_error(e: CycleError<io::Error>, model: &std::path::Path) -> anyhow::Error {
+    match e {
+        CycleError::Sample(e) => anyhow::Error::new(e).context("writing the per-sample files"),
+        other => anyhow::anyhow!("{}: {other}", model.display()),
+    }
 }
 
 /// Opens `file` with the desktop's opener; failing to is not an error of the run.

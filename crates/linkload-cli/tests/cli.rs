@@ -88,7 +88,7 @@ fn check_prints_the_overview_and_the_papers_area_warning() {
         "   1  column            0.85  rectangle h 0.12 × b 0.1            0.012*     95.413     81.101",
         // Link 1 lies along Y1, so v falls back to the frame's z axis.
         "   1  (0, 1, 0)               (0, 0, 1)               (1, 0, 0)",
-        "link 5: area override 0.0048 m² differs from the section's own area 0.002400 m² by 100.0 %",
+        "link 5: area override 0.0048 m² differs from the section's own area 0.0024 m² by 100.0 %",
         "model is valid",
     ] {
         assert!(
@@ -480,8 +480,7 @@ material = "steel_s235"
     )
     .expect("write model");
     let name = model.to_str().expect("utf-8");
-    let limit =
-        "joint 1: qd reaches 0.800000 rad/s at t = 0.000000 s, past its limit 0.500000 rad/s";
+    let limit = "joint 1: qd reaches 0.8 rad/s at t = 0 s, past its limit 0.5 rad/s";
     let unfinished =
         "joint 2: its motion law moves until t = 3 s, after the end of the cycle (T = 1 s)";
     let out = linkload(&["check", name]);
@@ -507,5 +506,29 @@ material = "steel_s235"
     assert!(
         warnings[0].starts_with(unfinished) && warnings[1] == limit,
         "{warnings:?}"
+    );
+}
+
+#[test]
+fn a_final_name_taken_by_a_directory_fails_before_any_file_moves() {
+    let tmp = TempDir::new("taken-name");
+    let dir = tmp.path().join("out");
+    fs::create_dir_all(dir.join("loads.csv")).expect("a directory where a file goes");
+    let out = linkload(&["run", &rrrrt(), "-o", dir.to_str().expect("utf-8")]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("is a directory"),
+        "{}",
+        text(&out.stderr)
+    );
+    let left: Vec<String> = fs::read_dir(&dir)
+        .expect("dir")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        left,
+        vec!["loads.csv".to_owned()],
+        "only the user's directory remains"
     );
 }

@@ -7,6 +7,13 @@ use crate::kinematics::{Workspace, kinematics};
 use crate::loads::distributed_loads;
 use crate::model::{Robot, Warning};
 use crate::motion::MotionLaw;
+use std::fmt;
+
+/// Most steps a cycle may have (K ≤ 10⁸): more would take hours and the
+/// counts of rows would not fit the outputs.
+pub const MAX_STEPS: usize = 100_000_000;
+/// Most sections per link.
+pub const MAX_SECTIONS: usize = 100_000;
 
 /// Sampling of the cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,6 +36,21 @@ impl Cycle {
             return Err(ModelError::new(
                 "cycle.steps",
                 "a cycle needs at least 1 step (2 positions)",
+            ));
+        }
+        if self.steps > MAX_STEPS {
+            return Err(ModelError::new(
+                "cycle.steps",
+                format!("at most {MAX_STEPS} steps, got {}", self.steps),
+            ));
+        }
+        if self.sections > MAX_SECTIONS {
+            return Err(ModelError::new(
+                "cycle.sections",
+                format!(
+                    "at most {MAX_SECTIONS} sections per link, got {}",
+                    self.sections
+                ),
             ));
         }
         if self.sections < 2 {
@@ -98,18 +120,32 @@ impl Model {
         Ok(model)
     }
 
-    /// The robot's warnings, then the motion laws that outlast the cycle.
+    /// The robot's warnings, then the motion laws that outlast the cycle or
+    /// whose velocity jumps where they start or stop holding still.
     fn find_warnings(&self) -> Vec<Warning> {
         let mut warnings = self.robot.warnings().to_vec();
+        let duration = self.cycle.duration;
         for (i, law) in self.motion.iter().enumerate() {
-            if let Some((_, end)) = law.moving_span()
-                && end > self.cycle.duration
-            {
+            let Some((start, end)) = law.moving_span() else {
+                continue;
+            };
+            if end > duration {
                 warnings.push(Warning::MotionPastCycle {
                     joint: i + 1,
                     end,
-                    duration: self.cycle.duration,
+                    duration,
                 });
+            }
+            // Outside its span a law holds q still; if it was moving there, q̇ jumps.
+            for (at, inside) in [(start, start > 0.0), (end, end < duration)] {
+                let qd = law.eval(at).qd;
+                if inside && qd != 0.0 {
+                    warnings.push(Warning::VelocityJump {
+                        joint: i + 1,
+                        t: at,
+                        qd,
+                    });
+                }
             }
         }
         warnings
@@ -178,15 +214,81 @@ pub struct CycleSummary {
     pub warnings: Vec<Warning>,
 }
 
+/// Why a cycle stopped before its end.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CycleError<E> {
+    /// The caller's `on_sample` failed (a writer, say).
+    Sample(E),
+    /// A state or load came out infinite or NaN: the model's numbers are too
+    /// large for f64 arithmetic (a velocity of 1e300, say).
+    NotFinite {
+        /// Step k.
+        step: usize,
+        /// Instant t_k, s.
+        t: f64,
+        /// Link number (from 1).
+        link: usize,
+    },
+}
+
+impl<E: fmt::Display> fmt::Display for CycleError<E> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CycleError::Sample(e) => e.fmt(f),
+            CycleError::NotFinite { step, t, link } => write!(
+                f,
+                "the kinematics or loads of link {link} are not finite at step {step} (t = {t} s): \
+                 the model's values are too large to compute with"
+            ),
+        }
+    }
+}
+
+impl<E: std::error::Error + 'static> std::error::Error for CycleError<E> {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            CycleError::Sample(e) => Some(e),
+            CycleError::NotFinite { .. } => None,
+        }
+    }
+}
+
+/// The first link (index from 0) whose frame state or loads in `ws` hold an
+/// infinite or NaN component.
+pub fn first_non_finite(ws: &Workspace) -> Option<usize> {
+    let sum = |v: &crate::Vec3| v.x + v.y + v.z;
+    ws.frames
+        .iter()
+        .zip(&ws.loads)
+        .zip(&ws.joints)
+        .position(|((f, l), j)| {
+            let total = f.rotation_base.sum()
+                + sum(&f.origin_base)
+                + sum(&f.omega_base)
+                + sum(&f.epsilon_base)
+                + sum(&f.velocity_base)
+                + sum(&f.accel_base)
+                + sum(&l.force_start_local)
+                + sum(&l.force_slope_local)
+                + sum(&l.moment_local)
+                + j.q
+                + j.qd
+                + j.qdd;
+            !total.is_finite()
+        })
+}
+
 /// Evaluates every position k = 0..=K in order, hands each to `on_sample`
 /// (which may stream it to a writer), and returns the envelope and warnings.
 ///
 /// # Errors
-/// The first error `on_sample` returns; the cycle stops there.
+/// [`CycleError::Sample`] with the first error `on_sample` returns, or
+/// [`CycleError::NotFinite`] when a sample cannot be computed in f64; the
+/// cycle stops there.
 pub fn run_cycle<E>(
     model: &Model,
     mut on_sample: impl FnMut(&Sample<'_>) -> Result<(), E>,
-) -> Result<CycleSummary, E> {
+) -> Result<CycleSummary, CycleError<E>> {
     let robot = &model.robot;
     let mut ws = Workspace::new(robot);
     let mut envelope = LoadEnvelope::new(robot.dof());
@@ -194,13 +296,21 @@ pub fn run_cycle<E>(
     for step in 0..model.cycle.positions() {
         let t = model.cycle.time(step);
         model.evaluate(&mut ws, t);
+        if let Some(i) = first_non_finite(&ws) {
+            return Err(CycleError::NotFinite {
+                step,
+                t,
+                link: i + 1,
+            });
+        }
         envelope.update(robot, &ws.loads, model.cycle.sections, step, t);
         limits.update(robot, &ws, t);
         on_sample(&Sample {
             step,
             t,
             workspace: &ws,
-        })?;
+        })
+        .map_err(CycleError::Sample)?;
     }
     let mut warnings = model.warnings.clone();
     warnings.extend(limits.into_warnings(robot));

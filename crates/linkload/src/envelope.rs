@@ -155,6 +155,9 @@ impl LoadEnvelope {
 
     /// Takes in the loads of every link at step `step`, instant `t` (s), with
     /// `sections` sections per link.
+    ///
+    /// # Panics
+    /// If `sections` is less than 2.
     pub fn update(
         &mut self,
         robot: &Robot,

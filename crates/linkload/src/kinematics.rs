@@ -116,6 +116,9 @@ pub fn joint_transform(robot: &Robot, joint: usize, q: f64) -> (Mat3, Vec3) {
 
 /// Poses of every frame from the joint positions in `ws.joints` (eq. 4),
 /// written into `ws.frames`; velocities and accelerations are left untouched.
+///
+/// # Panics
+/// If `ws` was built for a robot with fewer joints.
 pub fn forward_kinematics(robot: &Robot, ws: &mut Workspace) {
     let mut rotation = Mat3::identity();
     let mut origin = Vec3::zeros();
@@ -130,6 +133,9 @@ pub fn forward_kinematics(robot: &Robot, ws: &mut Workspace) {
 
 /// Poses, velocities and accelerations of every frame from the joint states
 /// in `ws.joints` (SPEC §3), written into `ws.frames`.
+///
+/// # Panics
+/// If `ws` was built for a robot with fewer joints.
 ///
 /// The recursion runs from the fixed base (ω_0 = ε_0 = v_0 = a_0 = 0). With
 /// `z = R_{i−1}^0 z_0` the axis of joint i and `ρ = O_i − O_{i−1}`:

@@ -44,7 +44,11 @@ impl LinkLoads {
 
 /// Arclength of section `j` of `sections` evenly spaced ones on a centerline
 /// of length `length` (m), both ends included: `s_j = L·j/(N−1)`.
+///
+/// # Panics
+/// If `sections` is less than 2 (a validated [`crate::Cycle`] never is).
 pub fn section_s(length: f64, sections: usize, j: usize) -> f64 {
+    assert!(sections >= 2, "a link has at least 2 sections");
     if j + 1 == sections {
         length
     } else {

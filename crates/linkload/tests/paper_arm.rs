@@ -1,5 +1,5 @@
-//! The paper's RRRRT arm, built here as SPEC §8 states it (independently of
-//! the example file, which the CLI tests check against this).
+//! The paper's RRRRT arm, built here from SPEC §8 as the specification states
+//! it, independently of the example file.
 
 mod common;
 

@@ -66,29 +66,24 @@ fn build_materials(
                 ),
             ));
         }
-        let mut material = match &m.preset {
-            Some(p) => Material::preset(p)
-                .ok_or_else(|| ModelError::new(format!("{prefix}.preset"), unknown_preset(p)))?,
-            None => Material {
-                name: String::new(),
-                mass: MassDensity::Density(f64::NAN),
-                youngs_modulus: None,
-                shear_modulus: None,
-                yield_strength: None,
-            },
-        };
-        material.name = name.clone();
-        material.mass = match (m.density, m.specific_weight) {
-            (Some(_), Some(_)) => {
+        let preset =
+            match &m.preset {
+                Some(p) => Some(Material::preset(p).ok_or_else(|| {
+                    ModelError::new(format!("{prefix}.preset"), unknown_preset(p))
+                })?),
+                None => None,
+            };
+        let mass = match (m.density, m.specific_weight, &preset) {
+            (Some(_), Some(_), _) => {
                 return Err(ModelError::new(
                     format!("{prefix}.specific_weight"),
                     "give either density (kg/m³) or specific_weight (N/m³), not both",
                 ));
             }
-            (Some(rho), None) => MassDensity::Density(rho),
-            (None, Some(gamma)) => MassDensity::SpecificWeight(gamma),
-            (None, None) if m.preset.is_some() => material.mass,
-            (None, None) => {
+            (Some(rho), None, _) => MassDensity::Density(rho),
+            (None, Some(gamma), _) => MassDensity::SpecificWeight(gamma),
+            (None, None, Some(p)) => p.mass,
+            (None, None, None) => {
                 return Err(ModelError::new(
                     &prefix,
                     "a material needs `density` (kg/m³) or `specific_weight` (N/m³), \
@@ -96,6 +91,15 @@ fn build_materials(
                 ));
             }
         };
+        let mut material = preset.unwrap_or(Material {
+            name: String::new(),
+            mass,
+            youngs_modulus: None,
+            shear_modulus: None,
+            yield_strength: None,
+        });
+        material.name = name.clone();
+        material.mass = mass;
         material.youngs_modulus = m.youngs_modulus.or(material.youngs_modulus);
         material.shear_modulus = m.shear_modulus.or(material.shear_modulus);
         material.yield_strength = m.yield_strength.or(material.yield_strength);
@@ -196,6 +200,12 @@ fn missing(key: &str, reason: &str) -> ModelError {
     ModelError::new(key, reason)
 }
 
+/// The value of a key that [`check_keys`] has required; its absence is
+/// still an error, never a made-up number.
+fn need(value: Option<f64>, key: &str) -> Result<f64, ModelError> {
+    value.ok_or_else(|| ModelError::new(key, format!("`{key}` is required here")))
+}
+
 fn axis(a: AxisName) -> Vec3 {
     match a {
         AxisName::X => Vec3::x(),
@@ -256,32 +266,31 @@ fn build_shape(s: &RawSection) -> Result<Shape, ModelError> {
         ("t", s.t.is_some()),
         ("d", s.d.is_some()),
     ];
-    let get = |x: Option<f64>| x.unwrap_or(f64::NAN);
     let shape = match s.shape {
         ShapeKind::Rectangle => {
             check_keys("shape `rectangle`", &given, &["h", "b"], 2)?;
             Shape::Rectangle {
-                h: get(s.h),
-                b: get(s.b),
+                h: need(s.h, "h")?,
+                b: need(s.b, "b")?,
             }
         }
         ShapeKind::HollowRectangle => {
             check_keys("shape `hollow_rectangle`", &given, &["h", "b", "t"], 3)?;
             Shape::HollowRectangle {
-                h: get(s.h),
-                b: get(s.b),
-                t: get(s.t),
+                h: need(s.h, "h")?,
+                b: need(s.b, "b")?,
+                t: need(s.t, "t")?,
             }
         }
         ShapeKind::Circle => {
             check_keys("shape `circle`", &given, &["d"], 1)?;
-            Shape::Circle { d: get(s.d) }
+            Shape::Circle { d: need(s.d, "d")? }
         }
         ShapeKind::Tube => {
             check_keys("shape `tube`", &given, &["d", "t"], 2)?;
             Shape::Tube {
-                d: get(s.d),
-                t: get(s.t),
+                d: need(s.d, "d")?,
+                t: need(s.t, "t")?,
             }
         }
     };
@@ -309,17 +318,15 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
         ("file", m.file.is_some()),
         ("ends", m.ends.is_some()),
     ];
-    // Every key a law requires has been checked present before it is read.
-    let val = |x: Option<f64>| x.unwrap_or(f64::NAN);
     let what = |name: &str| format!("law `{name}`");
     match m.law {
         LawKind::Fixed => {
             check_keys(&what("fixed"), &given, &["q"], 1)?;
-            MotionLaw::fixed(val(m.q) * q)
+            MotionLaw::fixed(need(m.q, "q")? * q)
         }
         LawKind::ConstantVelocity => {
             check_keys(&what("constant_velocity"), &given, &["q0", "v"], 2)?;
-            MotionLaw::constant_velocity(val(m.q0) * q, val(m.v) * q)
+            MotionLaw::constant_velocity(need(m.q0, "q0")? * q, need(m.v, "v")? * q)
         }
         LawKind::ConstantAcceleration => {
             check_keys(
@@ -328,7 +335,11 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
                 &["q0", "acc", "v0"],
                 2,
             )?;
-            MotionLaw::constant_acceleration(val(m.q0) * q, m.v0.unwrap_or(0.0) * q, val(m.acc) * q)
+            MotionLaw::constant_acceleration(
+                need(m.q0, "q0")? * q,
+                m.v0.unwrap_or(0.0) * q,
+                need(m.acc, "acc")? * q,
+            )
         }
         LawKind::Cubic | LawKind::Quintic => {
             let name = if m.law == LawKind::Cubic {
@@ -337,7 +348,12 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
                 "quintic"
             };
             check_keys(&what(name), &given, &["q0", "q1", "t1", "t0"], 3)?;
-            let args = (val(m.q0) * q, val(m.q1) * q, m.t0.unwrap_or(0.0), val(m.t1));
+            let args = (
+                need(m.q0, "q0")? * q,
+                need(m.q1, "q1")? * q,
+                m.t0.unwrap_or(0.0),
+                need(m.t1, "t1")?,
+            );
             if m.law == LawKind::Cubic {
                 MotionLaw::cubic(args.0, args.1, args.2, args.3)
             } else {
@@ -352,10 +368,10 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
                 4,
             )?;
             MotionLaw::trapezoidal(
-                val(m.q0) * q,
-                val(m.q1) * q,
-                val(m.v_max) * q,
-                val(m.a_max) * q,
+                need(m.q0, "q0")? * q,
+                need(m.q1, "q1")? * q,
+                need(m.v_max, "v_max")? * q,
+                need(m.a_max, "a_max")? * q,
                 m.t0.unwrap_or(0.0),
             )
         }
@@ -368,16 +384,19 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
             )?;
             MotionLaw::harmonic(
                 m.mean.unwrap_or(0.0) * q,
-                val(m.amplitude) * q,
-                val(m.frequency),
+                need(m.amplitude, "amplitude")? * q,
+                need(m.frequency, "frequency")?,
                 m.phase.unwrap_or(0.0) * angle,
             )
         }
         LawKind::Spline => {
+            let mut csv_lines = None;
             let (times, values) = match &m.file {
                 Some(file) => {
                     check_keys(&what("spline"), &given, &["file", "ends"], 1)?;
-                    read_samples(&base_dir.join(file), file)?
+                    let samples = super::samples::read(&base_dir.join(file), file)?;
+                    csv_lines = Some(samples.lines);
+                    (samples.times, samples.values)
                 }
                 None => {
                     check_keys(&what("spline"), &given, &["times", "values", "ends"], 2)?;
@@ -392,49 +411,10 @@ fn build_law(m: &RawMotion, q: f64, angle: f64, base_dir: &Path) -> Result<Motio
                 Some(SplineEndsName::Clamped) => SplineEnds::Clamped,
             };
             let values = values.into_iter().map(|v| v * q).collect();
-            MotionLaw::spline(times, values, ends).map_err(|e| {
-                if m.file.is_some() {
-                    ModelError::new("file", format!("in the samples of the file: {e}"))
-                } else {
-                    e
-                }
+            MotionLaw::spline(times, values, ends).map_err(|e| match (&m.file, &csv_lines) {
+                (Some(file), Some(lines)) => super::samples::locate(e, file, lines),
+                _ => e,
             })
         }
     }
-}
-
-/// Reads `t,q` samples from a CSV file: two numeric columns, `#` comments,
-/// and an optional header row as the first line, with no number in it.
-fn read_samples(path: &Path, shown: &str) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| ModelError::new("file", format!("cannot read `{shown}`: {e}")))?;
-    let (mut times, mut values) = (Vec::new(), Vec::new());
-    let mut first = true;
-    for (n, line) in text.lines().enumerate() {
-        let line = line.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let numbers: Vec<Option<f64>> = fields.iter().map(|f| f.parse().ok()).collect();
-        let is_header = first && fields.len() == 2 && numbers.iter().all(Option::is_none);
-        first = false;
-        match numbers[..] {
-            _ if is_header => {}
-            [Some(t), Some(q)] => {
-                times.push(t);
-                values.push(q);
-            }
-            _ => {
-                return Err(ModelError::new(
-                    "file",
-                    format!(
-                        "`{shown}` line {}: expected two numbers `t, q`, found `{line}`",
-                        n + 1
-                    ),
-                ));
-            }
-        }
-    }
-    Ok((times, values))
 }

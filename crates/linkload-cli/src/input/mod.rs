@@ -4,6 +4,7 @@
 mod convert;
 mod diag;
 mod raw;
+mod samples;
 
 pub use diag::Diagnostic;
 
@@ -76,6 +77,9 @@ fn plain(message: &str) -> String {
     message
         .replace("expected f64", "expected a number")
         .replace("expected usize", "expected a whole number ≥ 0")
-        .replace("expected u32", "expected a whole number ≥ 0")
+        .replace(
+            "expected u32",
+            "expected a whole number from 0 to 4294967295",
+        )
         .replace("expected a string", "expected a quoted string")
 }

@@ -1,7 +1,9 @@
 //! The output directory, written atomically: every file goes to a hidden
 //! temporary name first and is renamed to its final name only when the whole
-//! run has succeeded. A failed or interrupted run leaves no file under a final
-//! name, and removes the directory if it created it.
+//! run has succeeded. A failed run leaves no file under a final name, and
+//! removes the directory if it created it. A run killed outright (Ctrl-C)
+//! cannot clean up: its hidden `.NAME.partial-PID` files stay until the next
+//! run into the same directory removes them.
 
 use std::fs::{self, File};
 use std::io::{self, BufWriter};
@@ -20,6 +22,7 @@ impl OutputDir {
     pub fn create(dir: &Path) -> io::Result<OutputDir> {
         let created_dir = !dir.exists();
         fs::create_dir_all(dir)?;
+        remove_stale_partials(dir)?;
         Ok(OutputDir {
             dir: dir.to_owned(),
             created_dir,
@@ -39,8 +42,18 @@ impl OutputDir {
         Ok(BufWriter::with_capacity(1 << 16, file))
     }
 
-    /// Moves every file to its final name.
+    /// Moves every file to its final name. Every final name is checked
+    /// first, so that a name taken by a directory fails the commit before
+    /// any file has moved.
     pub fn commit(mut self) -> io::Result<Vec<PathBuf>> {
+        for (_, final_path) in &self.pending {
+            if final_path.is_dir() {
+                return Err(io::Error::other(format!(
+                    "{} is a directory; remove it or choose another output directory",
+                    final_path.display()
+                )));
+            }
+        }
         let mut done = Vec::with_capacity(self.pending.len());
         for (temp, final_path) in &self.pending {
             fs::rename(temp, final_path)?;
@@ -64,4 +77,17 @@ impl Drop for OutputDir {
             let _ = fs::remove_dir(&self.dir);
         }
     }
+}
+
+/// Removes the hidden files that an interrupted run left in `dir`.
+fn remove_stale_partials(dir: &Path) -> io::Result<()> {
+    for entry in fs::read_dir(dir)? {
+        let entry = entry?;
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        if name.starts_with('.') && name.contains(".partial-") && entry.file_type()?.is_file() {
+            fs::remove_file(entry.path())?;
+        }
+    }
+    Ok(())
 }

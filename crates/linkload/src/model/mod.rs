@@ -204,6 +204,17 @@ pub enum Warning {
         /// Instant of the worst value, s.
         t: f64,
     },
+    /// A joint's motion law holds q still outside the interval it was given
+    /// (a spline's samples, say) but moves at that interval's end: q̇ jumps
+    /// to zero there, which no real drive does.
+    VelocityJump {
+        /// Joint number (from 1).
+        joint: usize,
+        /// Instant of the jump, s.
+        t: f64,
+        /// q̇ just inside the interval, rad/s or m/s.
+        qd: f64,
+    },
     /// A joint's motion law is still moving at the end of the cycle, so the
     /// cycle does not contain the whole move.
     MotionPastCycle {
@@ -226,8 +237,8 @@ impl fmt::Display for Warning {
             } => write!(
                 f,
                 "link {link}: area override {given} m² differs from the section's own area \
-                 {shape_area:.6} m² by {:.1} %; the mass uses the override, the slice inertia \
-                 the shape",
+                 {} m² by {:.1} %; the mass uses the override, the slice inertia the shape",
+                Sig(shape_area),
                 100.0 * (given - shape_area) / shape_area
             ),
             Warning::JointLimit {
@@ -239,8 +250,17 @@ impl fmt::Display for Warning {
                 t,
             } => write!(
                 f,
-                "joint {joint}: {quantity} reaches {value:.6} {unit} at t = {t:.6} s, past its \
-                 limit {bound:.6} {unit}"
+                "joint {joint}: {quantity} reaches {} {unit} at t = {} s, past its limit {} {unit}",
+                Sig(value),
+                Sig(t),
+                Sig(bound)
+            ),
+            Warning::VelocityJump { joint, t, qd } => write!(
+                f,
+                "joint {joint}: q̇ jumps from {} to 0 at t = {t} s, where its motion law starts \
+                 holding q still (a natural spline through samples that do not cover the \
+                 cycle, say); give samples over the whole cycle or clamped ends",
+                Sig(qd)
             ),
             Warning::MotionPastCycle {
                 joint,
@@ -252,6 +272,30 @@ impl fmt::Display for Warning {
                  cycle (T = {duration} s); the rest of the move is not analysed"
             ),
         }
+    }
+}
+
+/// A number with 6 significant digits, for messages.
+struct Sig(f64);
+
+impl fmt::Display for Sig {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() {
+            return write!(f, "{x}");
+        }
+        let magnitude = x.abs().log10().floor() as i32;
+        if !(-4..=9).contains(&magnitude) {
+            return write!(f, "{x:.5e}");
+        }
+        let decimals = (5 - magnitude).max(0) as usize;
+        let text = format!("{x:.decimals$}");
+        let text = if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            &text
+        };
+        f.write_str(text)
     }
 }
 
@@ -416,6 +460,20 @@ fn derive_props(body: &Body, g: f64) -> Result<LinkProps, ModelError> {
     let jv = mu * body.shape.gyration_sq_v();
     let jw = mu * body.shape.gyration_sq_w();
     let ju = jv + jw;
+    // Finite inputs can still overflow (a 1e200 m section): refuse them here.
+    for (key, value) in [
+        ("centerline", length),
+        ("section", body.shape.area()),
+        ("section", ju),
+        ("material", mu * length),
+    ] {
+        if !value.is_finite() {
+            return Err(ModelError::new(
+                key,
+                "the values are too large: the link's length, area, mass or inertia overflows",
+            ));
+        }
+    }
     let slice_inertia_local = axes.u * axes.u.transpose() * ju
         + axes.v * axes.v.transpose() * jv
         + axes.w * axes.w.transpose() * jw;
@@ -544,5 +602,31 @@ mod tests {
         body.v_axis = VAxis::Frame(-Vec3::z());
         let err = Robot::new(g, vec![link(body)]).expect_err("axis along u");
         assert_eq!(err.path, "link[1].section.v_axis");
+    }
+
+    #[test]
+    fn area_override_warns_past_one_percent_either_way() {
+        // The shape of `bar` is a 0.1 m × 0.05 m rectangle.
+        let shape_area = 0.1 * 0.05;
+        let with_override = |factor: f64| {
+            let mut body = bar(Vec3::zeros(), Vec3::new(0.0, 0.0, 0.5));
+            body.area_override = Some(shape_area * factor);
+            link(body)
+        };
+        let factors = [1.011, 0.989, 1.009, 0.991];
+        let r = Robot::new(
+            Vec3::new(0.0, 0.0, -9.81),
+            factors.iter().map(|&f| with_override(f)).collect(),
+        )
+        .expect("valid");
+        // 1.1 % off (links 1 and 2) warns; 0.9 % off (links 3 and 4) does not.
+        assert_eq!(
+            r.warnings(),
+            [1, 2].map(|link| Warning::AreaOverride {
+                link,
+                given: shape_area * factors[link - 1],
+                shape_area,
+            })
+        );
     }
 }

@@ -1,0 +1,213 @@
+//! What `linkload run` writes is exactly what the library computes: every
+//! number of every row of kinematics.csv and loads.csv reads back to the
+//! same f64 (bit for bit) as an independent evaluation of the same model
+//! through the library. And the paper's example file is the arm of SPEC §8.
+
+use linkload::{LoadComponent, Shape, VAxis, Vec3, Workspace, section_s};
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("workspace root")
+}
+
+fn rows(path: &Path) -> Vec<Vec<f64>> {
+    fs::read_to_string(path)
+        .expect("csv")
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|f| f.parse().expect("number")).collect())
+        .collect()
+}
+
+#[track_caller]
+fn same(what: &str, written: f64, computed: f64) {
+    assert_eq!(
+        written.to_bits(),
+        computed.to_bits(),
+        "{what}: written {written:e}, computed {computed:e}"
+    );
+}
+
+#[test]
+fn every_written_number_is_the_librarys_own_bit_for_bit() {
+    let model_path = root().join("tests/data/good/every_law.toml");
+    let dir = std::env::temp_dir().join(format!("linkload-roundtrip-{}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    let out = Command::new(env!("CARGO_BIN_EXE_linkload"))
+        .args([
+            "run",
+            model_path.to_str().expect("utf-8"),
+            "-o",
+            dir.to_str().expect("utf-8"),
+            "--no-report",
+        ])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let loaded = linkload_cli::input::load(&model_path).expect("the model loads");
+    let model = &loaded.model;
+    let robot = model.robot();
+    let n = robot.dof();
+    let sections = model.cycle().sections;
+    let kinematics = rows(&dir.join("kinematics.csv"));
+    let loads = rows(&dir.join("loads.csv"));
+    let mut ws = Workspace::new(robot);
+    for step in 0..model.cycle().positions() {
+        let t = model.cycle().time(step);
+        model.evaluate(&mut ws, t);
+        for i in 0..n {
+            let r = &kinematics[step * n + i];
+            let f = &ws.frames[i];
+            let j = &ws.joints[i];
+            let expected: Vec<f64> = [step as f64, t, (i + 1) as f64, j.q, j.qd, j.qdd]
+                .into_iter()
+                .chain(f.origin_base.iter().copied())
+                .chain((0..3).flat_map(|row| (0..3).map(move |col| f.rotation_base[(row, col)])))
+                .chain(f.omega_base.iter().copied())
+                .chain(f.epsilon_base.iter().copied())
+                .chain(f.velocity_base.iter().copied())
+                .chain(f.accel_base.iter().copied())
+                .collect();
+            assert_eq!(r.len(), expected.len());
+            for (k, (w, c)) in r.iter().zip(&expected).enumerate() {
+                same(
+                    &format!("kinematics step {step} link {} column {k}", i + 1),
+                    *w,
+                    *c,
+                );
+            }
+            let link = &robot.links()[i];
+            let props = &robot.props()[i];
+            let l = &ws.loads[i];
+            for jj in 0..sections {
+                let r = &loads[(step * n + i) * sections + jj];
+                let s = section_s(props.length, sections, jj);
+                let centroid = f.point_position(&props.centerline_point(&link.body, s));
+                let expected: Vec<f64> = [step as f64, t, (i + 1) as f64, jj as f64, s]
+                    .into_iter()
+                    .chain(centroid.iter().copied())
+                    .chain(l.force_local(s).iter().copied())
+                    .chain(LoadComponent::ALL[..3].iter().map(|c| c.value(l, s)))
+                    .chain(l.moment_local.iter().copied())
+                    .chain(LoadComponent::ALL[3..].iter().map(|c| c.value(l, s)))
+                    .collect();
+                for (k, (w, c)) in r.iter().zip(&expected).enumerate() {
+                    same(
+                        &format!("loads step {step} link {} section {jj} column {k}", i + 1),
+                        *w,
+                        *c,
+                    );
+                }
+            }
+        }
+    }
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_papers_example_file_is_the_arm_of_spec_section_8() {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let loaded = linkload_cli::input::load(&root().join("examples/rrrrt.toml")).expect("loads");
+    let model = &loaded.model;
+    let robot = model.robot();
+    // SPEC §8: DH (θ offset, d, a, α), centerline, (h, b), area; γ = 78 kN/m³.
+    let spec = [
+        (
+            0.0,
+            0.85,
+            0.0,
+            FRAC_PI_2,
+            [0.0, -0.85, 0.0],
+            [0.0, 0.0, 0.0],
+            (0.12, 0.10),
+            0.012,
+        ),
+        (
+            0.0,
+            -0.09,
+            0.8,
+            0.0,
+            [-0.8, 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+            (0.10, 0.08),
+            0.008,
+        ),
+        (
+            0.0,
+            -0.09,
+            0.0,
+            -FRAC_PI_2,
+            [0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.4],
+            (0.10, 0.08),
+            0.008,
+        ),
+        (
+            0.0,
+            0.8,
+            0.0,
+            0.0,
+            [0.0, 0.0, -0.4],
+            [0.0, 0.0, 0.0],
+            (0.10, 0.08),
+            0.008,
+        ),
+        (
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            [0.0, 0.0, -0.5],
+            [0.0, 0.0, 0.0],
+            (0.06, 0.04),
+            0.0048,
+        ),
+    ];
+    assert_eq!(robot.dof(), 5);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-15 * (1.0 + b.abs());
+    for (i, (link, (theta, d, a, alpha, start, end, (h, b), area))) in
+        robot.links().iter().zip(spec).enumerate()
+    {
+        let dh = &link.joint.dh;
+        assert!(
+            close(dh.theta, theta) && close(dh.d, d) && close(dh.a, a) && close(dh.alpha, alpha),
+            "link {}: {dh:?}",
+            i + 1
+        );
+        assert_eq!(link.body.start, Vec3::from(start), "link {}", i + 1);
+        assert_eq!(link.body.end, Vec3::from(end), "link {}", i + 1);
+        assert_eq!(link.body.shape, Shape::Rectangle { h, b }, "link {}", i + 1);
+        assert_eq!(link.body.v_axis, VAxis::Default);
+        assert_eq!(link.body.area_override, Some(area));
+        let mu = robot.props()[i].mass_per_length;
+        assert!(close(mu, 78e3 * area / 9.81), "link {}: μ = {mu}", i + 1);
+    }
+    assert_eq!(robot.links()[4].joint.kind, linkload::JointType::Prismatic);
+    // Motion: θ̇ = π, π, 2π/3 (from −π/2), π rad/s; ḋ5 = 0.35 m/s; T = 1 s, K = 36.
+    let rates = [
+        (0.0, PI),
+        (0.0, PI),
+        (-FRAC_PI_2, 2.0 * PI / 3.0),
+        (0.0, PI),
+        (0.0, 0.35),
+    ];
+    for (law, (q0, v)) in model.motion().iter().zip(rates) {
+        for t in [0.0, 0.3, 1.0] {
+            let s = law.eval(t);
+            assert!(
+                close(s.q, q0 + v * t) && close(s.qd, v) && s.qdd == 0.0,
+                "{s:?} at {t}"
+            );
+        }
+    }
+    assert_eq!((model.cycle().duration, model.cycle().steps), (1.0, 36));
+}
