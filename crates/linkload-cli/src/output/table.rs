@@ -167,6 +167,27 @@ pub fn warnings(out: &mut impl io::Write, warnings: &[Warning]) -> io::Result<()
 /// printed as 0. The JSON and CSV outputs keep every digit.
 const DISPLAY_NOISE: f64 = 1e-12;
 
+/// The largest magnitude of any load extreme of link `i` (from 0).
+pub fn link_scale(summary: &CycleSummary, i: usize) -> f64 {
+    LoadComponent::ALL
+        .iter()
+        .map(|&c| {
+            let r = summary.envelope.range(i, c);
+            r.min.value.abs().max(r.max.value.abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// A load value for tables: 6 significant digits, and 0 for round-off
+/// below [`DISPLAY_NOISE`] of the link's `scale`.
+pub fn shown_value(x: f64, scale: f64) -> String {
+    if x.abs() <= DISPLAY_NOISE * scale {
+        "0".to_owned()
+    } else {
+        num(x, 6)
+    }
+}
+
 /// The per-link table of load extremes printed by `run`.
 pub fn extremes(out: &mut impl io::Write, model: &Model, summary: &CycleSummary) -> io::Result<()> {
     let mut s = String::new();
@@ -177,17 +198,8 @@ pub fn extremes(out: &mut impl io::Write, model: &Model, summary: &CycleSummary)
     let robot = model.robot();
     for (i, (link, p)) in robot.links().iter().zip(robot.props()).enumerate() {
         let ranges = LoadComponent::ALL.map(|c| (c, summary.envelope.range(i, c)));
-        let scale = ranges
-            .iter()
-            .map(|(_, r)| r.min.value.abs().max(r.max.value.abs()))
-            .fold(0.0, f64::max);
-        let shown = |x: f64| {
-            if x.abs() <= DISPLAY_NOISE * scale {
-                "0".to_owned()
-            } else {
-                num(x, 6)
-            }
-        };
+        let scale = link_scale(summary, i);
+        let shown = |x: f64| shown_value(x, scale);
         let _ = writeln!(
             s,
             "\nlink {} ({}), L = {} m",

@@ -390,10 +390,10 @@ fn scene_box(
 /// Camera positions of the preset views.
 pub fn camera(view: &str) -> Value {
     let eye = match view {
-        "front" => json!({ "x": 0.0, "y": -2.2, "z": 0.2 }),
-        "side" => json!({ "x": 2.2, "y": 0.0, "z": 0.2 }),
-        "top" => json!({ "x": 0.0, "y": 0.0, "z": 2.4 }),
-        _ => json!({ "x": 1.5, "y": -1.5, "z": 1.0 }),
+        "front" => json!({ "x": 0.0, "y": -1.6, "z": 0.1 }),
+        "side" => json!({ "x": 1.6, "y": 0.0, "z": 0.1 }),
+        "top" => json!({ "x": 0.0, "y": 0.0, "z": 1.7 }),
+        _ => json!({ "x": 1.0, "y": -1.0, "z": 0.65 }),
     };
     let up = if view == "top" {
         json!({ "x": 0.0, "y": 1.0, "z": 0.0 })
@@ -465,22 +465,22 @@ pub fn animated(model: &Model, recording: &Recording, options: &Options) -> Valu
         .collect();
     let mut layout = json!({
         "title": { "text": title(shown[0].t) },
-        "height": 760,
-        "margin": { "l": 10, "r": 10, "t": 60, "b": 10 },
+        "height": 800,
+        "margin": { "l": 10, "r": 10, "t": 70, "b": 70 },
         "showlegend": true,
-        "legend": { "x": 0.0, "y": 1.0, "groupclick": "togglegroup", "bgcolor": "rgba(255,255,255,0.7)" },
+        "legend": { "orientation": "h", "x": 0.0, "y": 0.0, "yanchor": "top", "groupclick": "togglegroup" },
         "scene": {
-            "domain": { "x": [0.0, 0.62], "y": [0.12, 1.0] },
+            "domain": { "x": [0.0, 0.62], "y": [0.16, 1.0] },
             "aspectmode": "cube",
             "xaxis": axis("x₀ [m]", centre.x),
             "yaxis": axis("y₀ [m]", centre.y),
             "zaxis": axis("z₀ [m]", centre.z),
             "camera": camera("iso"),
         },
-        "sliders": [{ "active": 0, "steps": slider_steps, "x": 0.0, "len": 0.62, "y": 0.08,
+        "sliders": [{ "active": 0, "steps": slider_steps, "x": 0.0, "len": 0.62, "y": 0.13, "yanchor": "top",
                       "currentvalue": { "prefix": "t [s] = ", "visible": true } }],
         "updatemenus": [
-            { "type": "buttons", "direction": "left", "x": 0.0, "y": 0.0, "xanchor": "left", "yanchor": "top",
+            { "type": "buttons", "direction": "left", "x": 0.0, "y": 1.0, "xanchor": "left", "yanchor": "bottom",
               "buttons": [
                 { "label": "▶ play", "method": "animate",
                   "args": [Value::Null, { "mode": "immediate", "fromcurrent": true,
@@ -489,13 +489,13 @@ pub fn animated(model: &Model, recording: &Recording, options: &Options) -> Valu
                 { "label": "❚❚ pause", "method": "animate",
                   "args": [[Value::Null], { "mode": "immediate", "frame": { "duration": 0, "redraw": false },
                                             "transition": { "duration": 0 } }] } ] },
-            { "type": "buttons", "direction": "left", "x": 0.3, "y": 0.0, "xanchor": "left", "yanchor": "top",
+            { "type": "buttons", "direction": "left", "x": 0.62, "y": 1.0, "xanchor": "right", "yanchor": "bottom",
               "buttons": views },
         ],
         "annotations": [{ "text": format!(
             "ordinates: 1 m = {} N/m (forces), {} N·m/m (moments); F_u along (v+w)/√2, M_u along (v−w)/√2 unless chosen otherwise",
             value(1.0 / scales.force.max(f64::MIN_POSITIVE)), value(1.0 / scales.moment.max(f64::MIN_POSITIVE))),
-            "showarrow": false, "x": 0.0, "y": 1.04, "xref": "paper", "yref": "paper", "xanchor": "left",
+            "showarrow": false, "x": 0.0, "y": 0.99, "xref": "paper", "yref": "paper", "xanchor": "left", "yanchor": "top",
             "font": { "size": 11 } }],
     });
     if options.axial_plane != AxialPlane::Diagonal {

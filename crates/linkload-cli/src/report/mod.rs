@@ -9,6 +9,7 @@
 //! HTML around them.
 
 pub mod figure;
+pub mod figures;
 pub mod page;
 
 use linkload::{FrameState, JointState, LinkLoads, Model, Sample};

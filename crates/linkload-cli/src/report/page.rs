@@ -4,7 +4,7 @@
 
 use super::Recording;
 use super::figure::{self, Options, VIEWS};
-use crate::output::table::num;
+use crate::output::table::{link_scale, num, shown_value};
 use linkload::{CycleSummary, LoadComponent, Model, Shape};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -56,7 +56,7 @@ th, td { border: 1px solid #d5dae0; padding: 0.15rem 0.5rem; text-align: right; 
 th { background: #eef1f4; }
 td.text, th.text { text-align: left; }
 .warnings li { color: #8a4b00; }
-#scene { width: 100%; height: 760px; }
+#scene { width: 100%; height: 800px; }
 .figure { width: 100%; }
 "#;
 
@@ -106,6 +106,17 @@ const SCRIPT: &str = r#"
   }
   function finish(ok) {
     status.ready = ok;
+    // Where the 3D view is on the page, in CSS pixels (for pixel checks).
+    const full = scene._fullLayout;
+    if (full && full.scene && full._size) {
+      const box = scene.getBoundingClientRect(), size = full._size, d = full.scene.domain;
+      status.sceneBox = {
+        x: box.left + window.scrollX + size.l + d.x[0] * size.w,
+        y: box.top + window.scrollY + size.t + (1 - d.y[1]) * size.h,
+        width: (d.x[1] - d.x[0]) * size.w,
+        height: (d.y[1] - d.y[0]) * size.h,
+      };
+    }
     status.resources = performance.getEntriesByType('resource').map(function (r) { return r.name; });
     document.getElementById('linkload-status').textContent = JSON.stringify(status);
   }
@@ -231,6 +242,7 @@ fn extremes_table(html: &mut String, model: &Model, summary: &CycleSummary) {
          <th>min</th><th>s [m]</th><th>t [s]</th><th>max</th><th>s [m]</th><th>t [s]</th></tr>\n",
     );
     for (i, link) in model.robot().links().iter().enumerate() {
+        let scale = link_scale(summary, i);
         for c in LoadComponent::ALL {
             let r = summary.envelope.range(i, c);
             let _ = writeln!(
@@ -240,10 +252,10 @@ fn extremes_table(html: &mut String, model: &Model, summary: &CycleSummary) {
                 i + 1,
                 escape(&link.name),
                 c.unit(),
-                num(r.min.value, 6),
+                shown_value(r.min.value, scale),
                 num(r.min.s, 4),
                 num(r.min.t, 4),
-                num(r.max.value, 6),
+                shown_value(r.max.value, scale),
                 num(r.max.s, 4),
                 num(r.max.t, 4)
             );
