@@ -13,7 +13,7 @@ if [ -z "${LINKLOAD_CHROMIUM:-}" ] && ! command -v chromium >/dev/null 2>&1; the
   sudo=""
   if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends chromium >/dev/null
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium >/dev/null
 fi
 
 cargo fmt --all -- --check

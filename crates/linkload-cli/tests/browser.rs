@@ -47,7 +47,11 @@ fn report() -> &'static Path {
             .arg(&out)
             .output()
             .expect("linkload runs");
-        assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+        assert!(
+            status.status.success(),
+            "{}",
+            String::from_utf8_lossy(&status.stderr)
+        );
         out.join("report.html")
     })
 }
@@ -88,9 +92,16 @@ fn status(hash: &str, tag: &str) -> Value {
     let start = dom
         .find("id=\"linkload-status\"")
         .and_then(|i| dom[i..].find('>').map(|j| i + j + 1))
-        .unwrap_or_else(|| panic!("no status element in the page:\n{}", String::from_utf8_lossy(&out.stderr)));
+        .unwrap_or_else(|| {
+            panic!(
+                "no status element in the page:\n{}",
+                String::from_utf8_lossy(&out.stderr)
+            )
+        });
     let end = start + dom[start..].find("</pre>").expect("status closes");
-    let text = dom[start..end].replace("&quot;", "\"").replace("&amp;", "&");
+    let text = dom[start..end]
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&");
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("status `{text}` is not JSON: {e}"))
 }
 
@@ -125,10 +136,18 @@ fn screenshot(hash: &str, tag: &str) -> Shot {
 /// The 3D view's rectangle in pixels: (x0, y0, x1, y1).
 fn scene_box(status: &Value) -> (usize, usize, usize, usize) {
     let b = &status["sceneBox"];
-    let get = |k: &str| b[k].as_f64().unwrap_or_else(|| panic!("sceneBox.{k} in {status}"));
+    let get = |k: &str| {
+        b[k].as_f64()
+            .unwrap_or_else(|| panic!("sceneBox.{k} in {status}"))
+    };
     let (x, y, w, h) = (get("x"), get("y"), get("width"), get("height"));
     assert!(w > 300.0 && h > 300.0, "the 3D view is too small: {b}");
-    (x as usize, y as usize, (x + w) as usize, ((y + h) as usize).min(HEIGHT as usize))
+    (
+        x as usize,
+        y as usize,
+        (x + w) as usize,
+        ((y + h) as usize).min(HEIGHT as usize),
+    )
 }
 
 #[derive(Debug, Default, PartialEq)]
@@ -147,7 +166,11 @@ fn classify(shot: &Shot, area: (usize, usize, usize, usize)) -> Counts {
     for y in y0..y1 {
         for x in x0..x1 {
             let k = 3 * (y * shot.width + x);
-            let (r, g, b) = (shot.rgb[k] as f64, shot.rgb[k + 1] as f64, shot.rgb[k + 2] as f64);
+            let (r, g, b) = (
+                shot.rgb[k] as f64,
+                shot.rgb[k + 1] as f64,
+                shot.rgb[k + 2] as f64,
+            );
             let max = r.max(g).max(b);
             let min = r.min(g).min(b);
             if max < 60.0 || (max - min) / max < 0.5 {
@@ -183,9 +206,21 @@ fn differing_pixels(a: &Shot, b: &Shot, area: (usize, usize, usize, usize)) -> u
 fn the_report_loads_offline_without_errors_or_requests() {
     let status = status("step=0", "status");
     assert_eq!(status["ready"], true, "{status}");
-    assert_eq!(status["errors"], serde_json::json!([]), "script errors: {status}");
-    assert_eq!(status["violations"], serde_json::json!([]), "blocked requests: {status}");
-    assert_eq!(status["resources"], serde_json::json!([]), "fetched resources: {status}");
+    assert_eq!(
+        status["errors"],
+        serde_json::json!([]),
+        "script errors: {status}"
+    );
+    assert_eq!(
+        status["violations"],
+        serde_json::json!([]),
+        "blocked requests: {status}"
+    );
+    assert_eq!(
+        status["resources"],
+        serde_json::json!([]),
+        "fetched resources: {status}"
+    );
     let size = fs::metadata(report()).expect("report").len();
     assert!(size < 10_000_000, "the report is {size} bytes");
 }
@@ -202,19 +237,34 @@ fn the_arm_is_drawn_and_moves_with_the_slider() {
         "link bodies cover {} of {pixels} pixels of the 3D view",
         counts.body
     );
-    assert!(counts.blue > 200 && counts.magenta > 200, "diagrams: {counts:?}");
+    assert!(
+        counts.blue > 200 && counts.magenta > 200,
+        "diagrams: {counts:?}"
+    );
     let later = screenshot("step=18", "step18");
     let changed = differing_pixels(&first, &later, area);
-    assert!(changed * 100 > pixels, "only {changed} of {pixels} pixels changed between t = 0 and t = 0.5 s");
+    assert!(
+        changed * 100 > pixels,
+        "only {changed} of {pixels} pixels changed between t = 0 and t = 0.5 s"
+    );
 }
 
 #[test]
 fn turning_a_load_type_off_removes_its_colour() {
     let area = scene_box(&status("step=9&show=f_u", "box2"));
     let shown = classify(&screenshot("step=9&show=f_u", "fu-on"), area);
-    assert!(shown.blue > 100 && shown.magenta > 100, "F_u alone: {shown:?}");
+    assert!(
+        shown.blue > 100 && shown.magenta > 100,
+        "F_u alone: {shown:?}"
+    );
     let hidden = classify(&screenshot("step=9&show=", "fu-off"), area);
-    assert!(hidden.body * 2 > shown.body, "the arm is still drawn: {hidden:?}");
+    assert!(
+        hidden.body * 2 > shown.body,
+        "the arm is still drawn: {hidden:?}"
+    );
     // A few anti-aliased pixels of the amber bodies may read as another hue.
-    assert!(hidden.blue < 20 && hidden.magenta < 20, "diagram colours remain: {hidden:?}");
+    assert!(
+        hidden.blue < 20 && hidden.magenta < 20,
+        "diagram colours remain: {hidden:?}"
+    );
 }

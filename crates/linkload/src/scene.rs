@@ -242,7 +242,7 @@ pub fn joint_mesh(robot: &Robot, ws: &Workspace, i: usize, sizes: &GlyphSizes) -
         JointType::Revolute => {
             let length = 1.6 * size;
             let outline = Outline {
-                outer: polygon(0.75 * size, 24),
+                outer: polygon(0.75 * size, 16),
                 inner: None,
             };
             extrude(

@@ -16,6 +16,9 @@ pub const BODY_COLOUR: &str = "#e39b2d";
 /// Colour of the joints, the base stand and the gripper.
 pub const HARDWARE_COLOUR: &str = "#4a4f57";
 
+/// Sides of the polygons that draw round sections.
+pub const ROUND_SEGMENTS: usize = 16;
+
 /// Fraction of the arm's reach that the largest ordinate of the cycle spans
 /// at `--diagram-scale 1`.
 pub const DIAGRAM_FRACTION: f64 = 0.15;
@@ -190,7 +193,7 @@ fn scene_at(
         }
     };
     for (i, link) in robot.links().iter().enumerate() {
-        let m = scene::link_mesh(robot, &ws, i, 24);
+        let m = scene::link_mesh(robot, &ws, i, ROUND_SEGMENTS);
         traces.push(mesh(
             m,
             format!("link {} ({})", i + 1, link.name),
@@ -263,18 +266,29 @@ fn scene_at(
                 scales.of(c),
                 options.axial_plane,
             );
+            // The hatching (ordinates from the axis), without hover.
             let hatch = d
                 .base
                 .iter()
                 .zip(&d.tips)
                 .flat_map(|(b, t)| [Some(*b), Some(*t), None]);
-            let curve = d.tips.iter().map(|t| Some(*t));
-            let (x, y, z) = xyz(hatch.chain(curve));
-            // Hover data per point: [s, value]; the separators carry none.
-            let point = |k: usize| json!([coord(d.s[k]), value(d.values[k])]);
+            let (x, y, z) = xyz(hatch);
+            let mut t = json!({ "x": x, "y": y, "z": z });
+            if full {
+                merge(
+                    &mut t,
+                    json!({ "type": "scatter3d", "mode": "lines", "name": label(c),
+                             "legendgroup": c.key(), "showlegend": i == 0,
+                             "visible": default_visible(c), "hoverinfo": "skip",
+                             "line": { "color": LINK_COLOURS[i % 2], "width": 2 },
+                             "meta": { "group": c.key() }, "scene": "scene" }),
+                );
+            }
+            traces.push(t);
+            // The curve through the tips, with the values on hover.
+            let (x, y, z) = xyz(d.tips.iter().map(|t| Some(*t)));
             let custom: Vec<Value> = (0..d.s.len())
-                .flat_map(|k| [point(k), point(k), Value::Null])
-                .chain((0..d.s.len()).map(point))
+                .map(|k| json!([coord(d.s[k]), value(d.values[k])]))
                 .collect();
             let hover = format!(
                 "link {} ({})<br>s = %{{customdata[0]}} m, t = {} s<br>{c} = %{{customdata[1]}} {}<extra></extra>",
@@ -289,9 +303,9 @@ fn scene_at(
                 merge(
                     &mut t,
                     json!({ "type": "scatter3d", "mode": "lines", "name": label(c),
-                             "legendgroup": c.key(), "showlegend": i == 0,
+                             "legendgroup": c.key(), "showlegend": false,
                              "visible": default_visible(c),
-                             "line": { "color": LINK_COLOURS[i % 2], "width": 3 },
+                             "line": { "color": LINK_COLOURS[i % 2], "width": 4 },
                              "meta": { "group": c.key() }, "scene": "scene" }),
                 );
             }
@@ -410,10 +424,22 @@ fn title(t: f64) -> String {
     format!("Distributed self-weight loads at t = {t:.3} s")
 }
 
-/// The animated figure: `{data, layout, frames}` for `Plotly.newPlot`.
-pub fn animated(model: &Model, recording: &Recording, options: &Options) -> Value {
+/// The animated figure: `{data, layout, frames}` for `Plotly.newPlot`. Its
+/// frames are thinned evenly to at most [`MAX_FRAMES`], and further so that
+/// they take at most `frame_bytes` of JSON (a large arm's frames are larger).
+pub fn animated(
+    model: &Model,
+    recording: &Recording,
+    options: &Options,
+    frame_bytes: usize,
+) -> Value {
     let scales = scales(model.robot(), recording, options.diagram_scale);
-    let every = stride(recording.snapshots.len(), MAX_FRAMES);
+    let one_frame = serde_json::to_string(
+        &scene_at(model, &recording.snapshots[0], &scales, options, false).traces,
+    )
+    .map_or(1, |s| s.len().max(1));
+    let fit = (frame_bytes / one_frame).clamp(2, MAX_FRAMES);
+    let every = stride(recording.snapshots.len(), fit);
     let last = recording.snapshots.len() - 1;
     let shown: Vec<&Snapshot> = recording
         .snapshots

@@ -385,20 +385,65 @@ const MAX_HATCHES: usize = 41;
 /// triangle is split for the depth sort (long slivers sort badly).
 const MAX_EDGE: f64 = 0.06;
 
-/// Splits `tri` along its longest edge until no edge exceeds `max_edge`
-/// (at most `depth` times), keeping the winding.
-fn split(tri: [Vec3; 3], max_edge: f64, depth: u32, out: &mut Vec<[Vec3; 3]>) {
-    let (k, len) = (0..3)
-        .map(|k| (k, (tri[(k + 1) % 3] - tri[k]).norm()))
-        .fold((0, 0.0), |best, e| if e.1 > best.1 { e } else { best });
-    if len <= max_edge || depth == 0 {
-        out.push(tri);
-        return;
+/// Longest triangle edge near a hardware glyph, as a fraction of the
+/// glyph's bounding radius: links run into the joints, and only small
+/// pieces sort right where two solids interpenetrate.
+const MAX_EDGE_NEAR_HARDWARE: f64 = 0.25;
+
+/// A bounding sphere of a hardware glyph, around which triangles are split
+/// finely.
+#[derive(Debug, Clone, Copy)]
+struct Sphere {
+    centre: Vec3,
+    radius: f64,
+}
+
+impl Sphere {
+    fn around(mesh: &Mesh) -> Option<Sphere> {
+        let first = *mesh.vertices.first()?;
+        let (lo, hi) = mesh
+            .vertices
+            .iter()
+            .fold((first, first), |(lo, hi), v| (lo.inf(v), hi.sup(v)));
+        Some(Sphere {
+            centre: (lo + hi) / 2.0,
+            radius: (hi - lo).norm() / 2.0,
+        })
     }
-    let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-    let m = (a + b) / 2.0;
-    split([a, m, c], max_edge, depth - 1, out);
-    split([m, b, c], max_edge, depth - 1, out);
+}
+
+/// How far triangles may go before they are split: `coarse` (m) anywhere,
+/// finer near the hardware.
+struct Subdivision {
+    coarse: f64,
+    hardware: Vec<Sphere>,
+}
+
+impl Subdivision {
+    fn max_edge(&self, tri: &[Vec3; 3], longest: f64) -> f64 {
+        let centre = (tri[0] + tri[1] + tri[2]) / 3.0;
+        self.hardware
+            .iter()
+            .filter(|h| (centre - h.centre).norm() < h.radius + 0.7 * longest)
+            .map(|h| MAX_EDGE_NEAR_HARDWARE * h.radius)
+            .fold(self.coarse, f64::min)
+    }
+
+    /// Splits `tri` along its longest edge until it is small enough (at
+    /// most `depth` times), keeping the winding.
+    fn split(&self, tri: [Vec3; 3], depth: u32, out: &mut Vec<[Vec3; 3]>) {
+        let (k, len) = (0..3)
+            .map(|k| (k, (tri[(k + 1) % 3] - tri[k]).norm()))
+            .fold((0, 0.0), |best, e| if e.1 > best.1 { e } else { best });
+        if depth == 0 || len <= self.max_edge(&tri, len) {
+            out.push(tri);
+            return;
+        }
+        let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+        let m = (a + b) / 2.0;
+        self.split([a, m, c], depth - 1, out);
+        self.split([m, b, c], depth - 1, out);
+    }
 }
 
 struct ArmFigure<'a> {
@@ -479,12 +524,33 @@ impl ArmFigure<'_> {
         }
         meshes.push((scene::gripper_mesh(robot, ws, sizes), hardware));
         meshes.push((scene::base_mesh(sizes), hardware));
-        let max_edge = MAX_EDGE * sizes.reach;
+        let subdivision = Subdivision {
+            coarse: MAX_EDGE * sizes.reach,
+            hardware: meshes[robot.dof()..]
+                .iter()
+                .filter_map(|(m, _)| Sphere::around(m))
+                .collect(),
+        };
         let mut out = Vec::new();
         let mut pieces = Vec::new();
-        for (mesh, colour) in &meshes {
+        let dbg = std::env::var("DBG_SKIP").ok();
+        for (mi, (mesh, colour)) in meshes.iter().enumerate() {
+            if let Some(d) = &dbg {
+                if d.split(',').any(|x| x.parse::<usize>().ok() == Some(mi)) {
+                    continue;
+                }
+            }
+            let colour = &if std::env::var("DBG_COL").is_ok() && mi < robot.dof() {
+                RGBColor(255, (mi * 60) as u8, 0)
+            } else {
+                *colour
+            };
             for t in &mesh.triangles {
-                let tri = [mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]];
+                let tri = [
+                    mesh.vertices[t[0]],
+                    mesh.vertices[t[1]],
+                    mesh.vertices[t[2]],
+                ];
                 let normal = (tri[1] - tri[0]).cross(&(tri[2] - tri[0]));
                 let area = normal.norm();
                 if area < 1e-14 {
@@ -497,7 +563,8 @@ impl ArmFigure<'_> {
                 }
                 let colour = shade(*colour, 0.42 + 0.58 * normal.dot(&light).max(0.0));
                 pieces.clear();
-                split(tri, max_edge, 6, &mut pieces);
+                subdivision.split(tri, 10, &mut pieces);
+                if std::env::var("DBG_COUNT").is_ok() { eprintln!("mesh {mi} {}", pieces.len()); }
                 for piece in &pieces {
                     let p = piece.map(|v| cam.project(&v));
                     out.push((
@@ -510,6 +577,7 @@ impl ArmFigure<'_> {
                 }
             }
         }
+        if std::env::var("DBG_COUNT").is_ok() { eprintln!("total {}", out.len()); }
         for (a, b) in scene::connectors(robot, ws) {
             let (pa, pb) = (cam.project(&a), cam.project(&b));
             out.push((
@@ -633,7 +701,10 @@ impl Figure for ArmFigure<'_> {
         // Legend, top left.
         let (lx, mut ly) = (frame.0 + 6, frame.1 + 4);
         let swatch = |colour: RGBColor, y: i32| {
-            root.draw(&Rectangle::new([(lx, y - 6), (lx + 14, y + 6)], colour.filled()))
+            root.draw(&Rectangle::new(
+                [(lx, y - 6), (lx + 14, y + 6)],
+                colour.filled(),
+            ))
         };
         swatch(hex(BODY_COLOUR), ly + 7)?;
         root.draw_text(
@@ -702,7 +773,12 @@ impl Figure for ArmFigure<'_> {
         let bar_px = (length * screen.px_per_m).round() as i32;
         let (bx, by) = (frame.2 - 10, frame.3 - 20);
         root.draw(&PathElement::new(
-            vec![(bx - bar_px, by - 5), (bx - bar_px, by), (bx, by), (bx, by - 5)],
+            vec![
+                (bx - bar_px, by - 5),
+                (bx - bar_px, by),
+                (bx, by),
+                (bx, by - 5),
+            ],
             BLACK.stroke_width(2),
         ))?;
         let stands = |scale: f64, unit: &str| {
@@ -788,7 +864,11 @@ impl Figure for AlongFigure<'_> {
         for (i, link) in robot.links().iter().enumerate() {
             link_line(root, i, vec![(x, 56), (x + 34, 56)], 2)?;
             let text = format!("link {} ({})", i + 1, link.name);
-            root.draw_text(&text, &anchored(14.0, HPos::Left, VPos::Center), (x + 40, 56))?;
+            root.draw_text(
+                &text,
+                &anchored(14.0, HPos::Left, VPos::Center),
+                (x + 40, 56),
+            )?;
             x += 60 + 8 * text.chars().count() as i32;
         }
         root.draw_text(
@@ -968,8 +1048,8 @@ impl Figure for HeatmapFigure<'_> {
         root.draw_text(
             &format!(
                 "min {} {unit}, max {} {unit}; colours symmetric about 0 (±{} {unit})",
-                num(lo),
-                num(hi),
+                tick(lo, limit),
+                tick(hi, limit),
                 num(limit),
                 unit = c.unit()
             ),
@@ -1182,10 +1262,7 @@ mod tests {
     }
 
     fn share(pixels: &[[u8; 3]], pred: impl Fn([f64; 3]) -> bool) -> f64 {
-        let hits = pixels
-            .iter()
-            .filter(|p| pred(p.map(f64::from)))
-            .count();
+        let hits = pixels.iter().filter(|p| pred(p.map(f64::from))).count();
         hits as f64 / pixels.len() as f64
     }
 
@@ -1229,7 +1306,9 @@ mod tests {
                 assert!(blue > 0.0, "{view}: no blue diagram at all");
             }
             // Shades of the slate grey: blue a little over red, all dark.
-            let hardware = share(&pixels, |p| p[2] > p[0] + 3.0 && p[2] < p[0] + 20.0 && p[2] < 100.0);
+            let hardware = share(&pixels, |p| {
+                p[2] > p[0] + 3.0 && p[2] < p[0] + 20.0 && p[2] < 100.0
+            });
             assert!(hardware > 0.001, "{view}: hardware covers {hardware}");
         }
     }
@@ -1302,9 +1381,18 @@ mod tests {
         let model = model();
         let mut recording = recorded(&model);
         recording.snapshots.retain(|s| s.step % 4 == 0);
-        assert_eq!(arm_png(&model, &recording, 7, "iso").name, "arm_step8_iso.png");
-        assert_eq!(arm_png(&model, &recording, 6, "iso").name, "arm_step4_iso.png");
-        assert_eq!(arm_png(&model, &recording, 99, "iso").name, "arm_step40_iso.png");
+        assert_eq!(
+            arm_png(&model, &recording, 7, "iso").name,
+            "arm_step8_iso.png"
+        );
+        assert_eq!(
+            arm_png(&model, &recording, 6, "iso").name,
+            "arm_step4_iso.png"
+        );
+        assert_eq!(
+            arm_png(&model, &recording, 99, "iso").name,
+            "arm_step40_iso.png"
+        );
         recording.snapshots.clear();
         assert!(render(&model, &recording, &options(), Format::Png, 0, "iso").is_err());
     }
@@ -1342,6 +1430,42 @@ mod tests {
     }
 
     #[test]
+    fn figures_crop_tmp() {
+        let Ok(spec) = std::env::var("CROP") else {
+            return;
+        };
+        let v: Vec<&str> = spec.split(',').collect();
+        let (file, x0, y0, cw, ch): (&str, usize, usize, usize, usize) = (
+            v[0],
+            v[1].parse().expect("x"),
+            v[2].parse().expect("x"),
+            v[3].parse().expect("x"),
+            v[4].parse().expect("x"),
+        );
+        let (w, _, px) = decode(&std::fs::read(file).expect("read"));
+        let k = 3;
+        let mut out = Vec::new();
+        for y in 0..ch * k {
+            for x in 0..cw * k {
+                let p = px[(y0 + y / k) * w as usize + x0 + x / k];
+                out.extend_from_slice(&p);
+            }
+        }
+        let mut bytes = Vec::new();
+        let mut e = png::Encoder::new(&mut bytes, (cw * k) as u32, (ch * k) as u32);
+        e.set_color(png::ColorType::Rgb);
+        e.set_depth(png::BitDepth::Eight);
+        let mut wr = e.write_header().expect("h");
+        wr.write_image_data(&out).expect("d");
+        wr.finish().expect("f");
+        std::fs::write(
+            std::env::var("CROP_OUT").unwrap_or_else(|_| "/tmp/figs/crop.png".into()),
+            bytes,
+        )
+        .expect("w");
+    }
+
+    #[test]
     fn figures_dump_tmp() {
         let model = model();
         let recording = recorded(&model);
@@ -1350,6 +1474,23 @@ mod tests {
             for format in [Format::Png, Format::Svg] {
                 for f in render(&model, &recording, &options(), format, 18, view).expect("r") {
                     std::fs::write(format!("/tmp/figs/{}", f.name), &f.bytes).expect("w");
+                }
+            }
+        }
+        for ex in ["rrrrt", "ur5", "rttt"] {
+            let loaded = crate::load(std::path::Path::new(&format!("../../examples/{ex}.toml")))
+                .expect("load");
+            let model = loaded.model;
+            let recording = recorded(&model);
+            let k = model.cycle().steps / 3;
+            for view in figure::VIEWS {
+                let t = std::time::Instant::now();
+                for f in render(&model, &recording, &options(), Format::Png, k, view).expect("r") {
+                    std::fs::write(format!("/tmp/figs/{ex}_{}", f.name), &f.bytes).expect("w");
+                }
+                eprintln!("{ex} {view} png {:?}", t.elapsed());
+                for f in render(&model, &recording, &options(), Format::Svg, k, view).expect("r") {
+                    std::fs::write(format!("/tmp/figs/{ex}_{}", f.name), &f.bytes).expect("w");
                 }
             }
         }

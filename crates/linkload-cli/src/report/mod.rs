@@ -16,10 +16,10 @@ use linkload::{FrameState, JointState, LinkLoads, Model, Sample};
 
 /// Most positions the animation holds; longer cycles are thinned evenly
 /// (always keeping the first and last position).
-pub const MAX_FRAMES: usize = 181;
+pub const MAX_FRAMES: usize = 121;
 
 /// Most instants a heat map holds; longer cycles are thinned the same way.
-pub const MAX_HEATMAP_ROWS: usize = 721;
+pub const MAX_HEATMAP_ROWS: usize = 361;
 
 /// One recorded position of the cycle.
 #[derive(Debug, Clone)]

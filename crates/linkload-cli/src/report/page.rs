@@ -15,6 +15,12 @@ use std::io;
 const CSP: &str = "default-src 'none'; script-src 'unsafe-inline' 'unsafe-eval'; \
                    style-src 'unsafe-inline'; img-src data: blob:; font-src data:; worker-src blob:";
 
+/// Size the report aims to stay under, bytes: the animation is thinned to fit.
+pub const TARGET_BYTES: usize = 9_500_000;
+/// Bytes kept for the page around the figures (tables, script, the first
+/// frame's static attributes).
+const PAGE_ALLOWANCE: usize = 400_000;
+
 /// plotly.js, as the `plotly` crate embeds it (its MathJax, which the report
 /// does not use, is left out).
 fn plotly_js() -> String {
@@ -140,11 +146,6 @@ pub fn write(
     recording: &Recording,
     options: &Options,
 ) -> io::Result<()> {
-    let animated = figure::animated(model, recording, options);
-    let frame_names: Vec<Value> = animated["frames"]
-        .as_array()
-        .map(|f| f.iter().map(|x| x["name"].clone()).collect())
-        .unwrap_or_default();
     let mut others = serde_json::Map::new();
     for c in LoadComponent::ALL {
         others.insert(
@@ -156,6 +157,13 @@ pub fn write(
             figure::extremes_over_time(model, recording, c),
         );
     }
+    let plotly = plotly_js();
+    let used = plotly.len() + Value::Object(others.clone()).to_string().len() + PAGE_ALLOWANCE;
+    let animated = figure::animated(model, recording, options, TARGET_BYTES.saturating_sub(used));
+    let frame_names: Vec<Value> = animated["frames"]
+        .as_array()
+        .map(|f| f.iter().map(|x| x["name"].clone()).collect())
+        .unwrap_or_default();
     let cameras: serde_json::Map<String, Value> = VIEWS
         .iter()
         .map(|v| (v.to_string(), figure::camera(v)))
@@ -182,7 +190,7 @@ pub fn write(
          document.addEventListener('securitypolicyviolation', function (e) {{ window.__linkload.violations.push(e.violatedDirective + ' ' + e.blockedURI); }});\n\
          </script>\n{}\n</head>\n<body>\n",
         escape(name),
-        plotly_js()
+        plotly
     );
     let _ = write!(
         html,
