@@ -4,6 +4,7 @@
 use crate::envelope::LoadEnvelope;
 use crate::error::{ModelError, positive};
 use crate::kinematics::{Workspace, kinematics};
+use crate::internal::internal_forces;
 use crate::loads::distributed_loads;
 use crate::model::{Robot, Warning};
 use crate::motion::MotionLaw;
@@ -183,14 +184,16 @@ impl Model {
         Ok(self)
     }
 
-    /// Evaluates the instant `t` (s): joint states, kinematics and
-    /// distributed loads, into `ws`. Allocates nothing.
+    /// Evaluates the instant `t` (s): joint states, kinematics, distributed
+    /// loads, internal forces and joint reactions, into `ws`. Allocates
+    /// nothing.
     pub fn evaluate(&self, ws: &mut Workspace, t: f64) {
         for (state, law) in ws.joints.iter_mut().zip(&self.motion) {
             *state = law.eval(t);
         }
         kinematics(&self.robot, ws);
         distributed_loads(&self.robot, ws);
+        internal_forces(&self.robot, ws);
     }
 }
 

@@ -6,6 +6,7 @@
 //! [`Workspace`] built once from the robot, so evaluating a sample allocates
 //! nothing.
 
+use crate::internal::InternalBuffers;
 use crate::loads::LinkLoads;
 use crate::model::{JointType, Robot};
 use crate::motion::JointState;
@@ -79,6 +80,9 @@ pub struct Workspace {
     /// Distributed loads of each link (index 0 is link 1), filled by
     /// [`crate::loads::distributed_loads`].
     pub loads: Vec<LinkLoads>,
+    /// Internal forces and joint reactions, filled by
+    /// [`crate::internal::internal_forces`].
+    pub internal: InternalBuffers,
 }
 
 impl Workspace {
@@ -89,6 +93,7 @@ impl Workspace {
             joints: vec![JointState::default(); n],
             frames: vec![FrameState::default(); n],
             loads: vec![LinkLoads::default(); n],
+            internal: InternalBuffers::new(robot),
         }
     }
 }

@@ -1,12 +1,15 @@
 #![doc = include_str!("../../../README.md")]
 
 pub mod cycle;
+pub mod dynamics;
 pub mod envelope;
 mod error;
+pub mod internal;
 pub mod kinematics;
 pub mod loads;
 pub mod model;
 pub mod motion;
+mod poly;
 pub mod scene;
 
 /// A 3-vector of f64 (positions in m, velocities, forces, …; the unit is
@@ -21,7 +24,7 @@ pub use error::ModelError;
 pub use kinematics::{FrameState, Workspace, forward_kinematics, kinematics};
 pub use loads::{LinkLoads, distributed_loads, link_loads, section_s};
 pub use model::{
-    Body, Dh, Joint, JointLimits, JointType, Link, LinkProps, MassDensity, Material, Robot,
-    SectionAxes, Shape, VAxis, Warning,
+    Body, Dh, Joint, JointLimits, JointType, Link, LinkProps, MassDensity, Material, PointMass,
+    Robot, SectionAxes, Shape, VAxis, Warning,
 };
 pub use motion::{JointState, MotionLaw, SplineEnds};

@@ -11,7 +11,7 @@ use super::figure::{self, BODY_COLOUR, HARDWARE_COLOUR, LINK_COLOURS, Options, S
 use super::{Recording, Snapshot, stride};
 use anyhow::{Context as _, anyhow, bail};
 use linkload::scene::{self, AxialPlane, GlyphSizes, Mesh};
-use linkload::{LoadComponent, Model, Vec3, Workspace, section_s};
+use linkload::{LoadComponent, Model, Robot, Shape, Vec3, Workspace, section_s};
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -374,12 +374,26 @@ enum Primitive {
     },
 }
 
-/// Segments per round section of the drawn link bodies.
-const ROUND_SEGMENTS: usize = 24;
+/// Width of the legend column right of the arm, px.
+const LEGEND_WIDTH: i32 = 270;
 
-/// Most hatching lines per diagram (the loads are exact functions of s, so
-/// fewer sections than the model's draw the same diagram).
+/// `text` cut to `max` characters, with an ellipsis if it was longer.
+fn short(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        text.to_string()
+    } else {
+        let kept: String = text.chars().take(max.saturating_sub(1)).collect();
+        format!("{kept}…")
+    }
+}
+
+/// Most hatching lines per diagram: no more than the model's sections, one
+/// every [`HATCH_SPACING`] px at most, and never more than this. The loads
+/// are exact functions of s, so fewer sections draw the same diagram.
 const MAX_HATCHES: usize = 41;
+
+/// Least spacing of the hatching lines, px (a link seen in its length).
+const HATCH_SPACING: f64 = 7.0;
 
 /// Longest triangle edge, as a fraction of the arm's reach, before a
 /// triangle is split for the depth sort (long slivers sort badly).
@@ -443,6 +457,64 @@ impl Subdivision {
         let m = (a + b) / 2.0;
         self.split([a, m, c], depth - 1, out);
         self.split([m, b, c], depth - 1, out);
+    }
+}
+
+/// The hole of a hollow link: its inner walls show only through the open
+/// ends, so the rest of them is left out of the drawing.
+#[derive(Debug, Clone, Copy)]
+struct Bore {
+    /// Start of the centerline, base frame, m.
+    start: Vec3,
+    /// Unit vector along the centerline.
+    u: Vec3,
+    length: f64,
+    /// Largest inner extent, m.
+    width: f64,
+}
+
+impl Bore {
+    fn of(robot: &Robot, ws: &Workspace, i: usize) -> Option<Bore> {
+        let body = &robot.links()[i].body;
+        let width = match body.shape {
+            Shape::Tube { d, t } => d - 2.0 * t,
+            Shape::HollowRectangle { h, b, t } => h.max(b) - 2.0 * t,
+            Shape::Rectangle { .. } | Shape::Circle { .. } => return None,
+        };
+        let [u, _, _] = scene::axes_base(robot, &ws.frames[i], i);
+        Some(Bore {
+            start: ws.frames[i].point_position(&body.start),
+            u,
+            length: robot.props()[i].length,
+            width,
+        })
+    }
+
+    /// Whether a face of the link's mesh is an inner wall: a side face
+    /// whose normal points towards the centerline.
+    fn is_wall(&self, tri: &[Vec3; 3], normal: &Vec3) -> bool {
+        let c = (tri[0] + tri[1] + tri[2]) / 3.0 - self.start;
+        let radial = c - self.u * c.dot(&self.u);
+        normal.dot(&self.u).abs() < 0.5 && normal.dot(&radial) < 0.0
+    }
+
+    /// Whether a piece of inner wall can be seen through an open end
+    /// looking along `forward`: only as deep as the bore's width allows.
+    fn seen(&self, piece: &[Vec3; 3], forward: &Vec3) -> bool {
+        let along = forward.dot(&self.u);
+        let across = (1.0 - along * along).max(0.0).sqrt();
+        let depth = self.width * along.abs() / across.max(1e-9);
+        let s: Vec<f64> = piece
+            .iter()
+            .map(|p| (p - self.start).dot(&self.u))
+            .collect();
+        let (lo, hi) = s
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        // The start cap faces the viewer when u points away from it.
+        (along > 0.0 && lo < depth) || (along < 0.0 && hi > self.length - depth)
     }
 }
 
@@ -513,38 +585,28 @@ impl ArmFigure<'_> {
         let cam = &self.camera;
         // Light from the upper left, behind the viewer.
         let light = (-cam.forward * 0.9 + cam.up * 0.6 - cam.right * 0.45).normalize();
-        let mut meshes: Vec<(Mesh, RGBColor)> = Vec::new();
         let body = hex(BODY_COLOUR);
         let hardware = hex(HARDWARE_COLOUR);
+        let mut meshes: Vec<(Mesh, RGBColor, Option<Bore>)> = Vec::new();
         for i in 0..robot.dof() {
-            meshes.push((scene::link_mesh(robot, ws, i, ROUND_SEGMENTS), body));
+            let mesh = scene::link_mesh(robot, ws, i, figure::ROUND_SEGMENTS);
+            meshes.push((mesh, body, Bore::of(robot, ws, i)));
         }
         for i in 0..robot.dof() {
-            meshes.push((scene::joint_mesh(robot, ws, i, sizes), hardware));
+            meshes.push((scene::joint_mesh(robot, ws, i, sizes), hardware, None));
         }
-        meshes.push((scene::gripper_mesh(robot, ws, sizes), hardware));
-        meshes.push((scene::base_mesh(sizes), hardware));
+        meshes.push((scene::gripper_mesh(robot, ws, sizes), hardware, None));
+        meshes.push((scene::base_mesh(sizes), hardware, None));
         let subdivision = Subdivision {
             coarse: MAX_EDGE * sizes.reach,
             hardware: meshes[robot.dof()..]
                 .iter()
-                .filter_map(|(m, _)| Sphere::around(m))
+                .filter_map(|(m, _, _)| Sphere::around(m))
                 .collect(),
         };
         let mut out = Vec::new();
         let mut pieces = Vec::new();
-        let dbg = std::env::var("DBG_SKIP").ok();
-        for (mi, (mesh, colour)) in meshes.iter().enumerate() {
-            if let Some(d) = &dbg {
-                if d.split(',').any(|x| x.parse::<usize>().ok() == Some(mi)) {
-                    continue;
-                }
-            }
-            let colour = &if std::env::var("DBG_COL").is_ok() && mi < robot.dof() {
-                RGBColor(255, (mi * 60) as u8, 0)
-            } else {
-                *colour
-            };
+        for (mesh, colour, bore) in &meshes {
             for t in &mesh.triangles {
                 let tri = [
                     mesh.vertices[t[0]],
@@ -562,10 +624,13 @@ impl ArmFigure<'_> {
                     continue;
                 }
                 let colour = shade(*colour, 0.42 + 0.58 * normal.dot(&light).max(0.0));
+                let inner_wall = bore.as_ref().filter(|b| b.is_wall(&tri, &normal));
                 pieces.clear();
                 subdivision.split(tri, 10, &mut pieces);
-                if std::env::var("DBG_COUNT").is_ok() { eprintln!("mesh {mi} {}", pieces.len()); }
                 for piece in &pieces {
+                    if inner_wall.is_some_and(|b| !b.seen(piece, &cam.forward)) {
+                        continue;
+                    }
                     let p = piece.map(|v| cam.project(&v));
                     out.push((
                         (p[0].2 + p[1].2 + p[2].2) / 3.0,
@@ -577,7 +642,6 @@ impl ArmFigure<'_> {
                 }
             }
         }
-        if std::env::var("DBG_COUNT").is_ok() { eprintln!("total {}", out.len()); }
         for (a, b) in scene::connectors(robot, ws) {
             let (pa, pb) = (cam.project(&a), cam.project(&b));
             out.push((
@@ -641,7 +705,8 @@ impl Figure for ArmFigure<'_> {
             &title_style(24.0),
             (w / 2, 14),
         )?;
-        let frame = (30, 60, w - 30, h - 90);
+        // The arm on the left, the legend, axes and scale on the right.
+        let frame = (20, 60, w - LEGEND_WIDTH - 30, h - 90);
         let screen = Screen::fit(self.bounds(), frame);
 
         // Solids and connectors, farthest first.
@@ -670,9 +735,13 @@ impl Figure for ArmFigure<'_> {
         }
 
         // Load diagrams on top: hatching, then the curve through the tips.
-        let sections = self.model.cycle().sections.clamp(2, MAX_HATCHES);
         for c in shown() {
-            for i in 0..robot.dof() {
+            for (i, props) in robot.props().iter().enumerate() {
+                // A hatch every few pixels at most, whatever the link's length.
+                let on_screen = props.length * screen.px_per_m / HATCH_SPACING;
+                let sections = (on_screen.ceil() as usize + 1)
+                    .min(self.model.cycle().sections)
+                    .clamp(2, MAX_HATCHES);
                 let d = scene::diagram(
                     robot,
                     &ws,
@@ -698,42 +767,58 @@ impl Figure for ArmFigure<'_> {
             }
         }
 
-        // Legend, top left.
-        let (lx, mut ly) = (frame.0 + 6, frame.1 + 4);
+        // Legend, top right.
+        let lx = w - LEGEND_WIDTH;
+        let mut ly = frame.1 + 4;
+        let entry = |y: i32, text: &str| {
+            root.draw_text(
+                &short(text, 32),
+                &anchored(14.0, HPos::Left, VPos::Center),
+                (lx + 24, y),
+            )
+        };
         let swatch = |colour: RGBColor, y: i32| {
             root.draw(&Rectangle::new(
-                [(lx, y - 6), (lx + 14, y + 6)],
+                [(lx + 2, y - 6), (lx + 16, y + 6)],
                 colour.filled(),
             ))
         };
-        swatch(hex(BODY_COLOUR), ly + 7)?;
-        root.draw_text(
-            "link bodies (true sections)",
-            &anchored(14.0, HPos::Left, VPos::Center),
-            (lx + 22, ly + 7),
-        )?;
+        swatch(hex(BODY_COLOUR), ly)?;
+        entry(ly, "link bodies (true sections)")?;
         ly += 20;
-        swatch(hex(HARDWARE_COLOUR), ly + 7)?;
+        swatch(hex(HARDWARE_COLOUR), ly)?;
+        entry(ly, "joints, gripper, base")?;
+        ly += 30;
         root.draw_text(
-            "joints, connectors, gripper, base",
+            "Diagrams, coloured by link:",
             &anchored(14.0, HPos::Left, VPos::Center),
-            (lx + 22, ly + 7),
+            (lx, ly),
         )?;
         for (i, link) in robot.links().iter().enumerate() {
             ly += 20;
             root.draw(&PathElement::new(
-                vec![(lx, ly + 7), (lx + 14, ly + 7)],
+                vec![(lx + 2, ly), (lx + 16, ly)],
                 hex(LINK_COLOURS[i % 2]).stroke_width(2),
             ))?;
+            entry(ly, &format!("link {} ({})", i + 1, link.name))?;
+        }
+        ly += 28;
+        root.draw_text(
+            "Load types shown:",
+            &anchored(14.0, HPos::Left, VPos::Center),
+            (lx, ly),
+        )?;
+        for &c in &shown() {
+            ly += 18;
             root.draw_text(
-                &format!("diagrams of link {} ({})", i + 1, link.name),
-                &anchored(14.0, HPos::Left, VPos::Center),
-                (lx + 22, ly + 7),
+                &short(&label(c), 36),
+                &anchored(13.0, HPos::Left, VPos::Center),
+                (lx + 6, ly),
             )?;
         }
 
-        // Base-frame triad, bottom left.
-        let origin = (frame.0 + 55, frame.3 - 45);
+        // Base-frame triad.
+        let origin = (lx + 60, (ly + 100).max(frame.3 - 190));
         for (axis, colour, name) in [
             (Vec3::x(), "#c0392b", "x₀"),
             (Vec3::y(), "#27ae60", "y₀"),
@@ -741,19 +826,20 @@ impl Figure for ArmFigure<'_> {
         ] {
             let (x, y, _) = self.camera.project(&axis);
             let tip = (
-                origin.0 + (x * 36.0).round() as i32,
-                origin.1 - (y * 36.0).round() as i32,
+                origin.0 + (x * 40.0).round() as i32,
+                origin.1 - (y * 40.0).round() as i32,
             );
             let colour = hex(colour);
-            if (x * x + y * y).sqrt() < 0.1 {
+            let end_on = (x * x + y * y).sqrt() < 0.1;
+            if end_on {
                 // Along the line of sight: a dot marks it.
                 root.draw(&Circle::new(origin, 4, colour.filled()))?;
             } else {
                 root.draw(&PathElement::new(vec![origin, tip], colour.stroke_width(2)))?;
             }
             let label_at = (
-                origin.0 + (x * 48.0).round() as i32,
-                origin.1 - (y * 48.0).round() as i32 + if x * x + y * y < 0.01 { 12 } else { 0 },
+                origin.0 + (x * 54.0).round() as i32,
+                origin.1 - (y * 54.0).round() as i32 + if end_on { 14 } else { 0 },
             );
             root.draw_text(
                 name,
@@ -762,8 +848,8 @@ impl Figure for ArmFigure<'_> {
             )?;
         }
 
-        // Scale bar, bottom right: a round length and what it stands for.
-        let target = 0.18 * f64::from(frame.2 - frame.0) / screen.px_per_m;
+        // Scale bar: a round length and what it stands for.
+        let target = 0.8 * f64::from(LEGEND_WIDTH - 20) / screen.px_per_m;
         let power = 10f64.powf(target.log10().floor());
         let length = [5.0, 2.0, 1.0]
             .into_iter()
@@ -771,33 +857,42 @@ impl Figure for ArmFigure<'_> {
             .find(|&l| l <= target)
             .unwrap_or(power);
         let bar_px = (length * screen.px_per_m).round() as i32;
-        let (bx, by) = (frame.2 - 10, frame.3 - 20);
+        let (bx, by) = (lx + 2, frame.3 - 62);
         root.draw(&PathElement::new(
             vec![
-                (bx - bar_px, by - 5),
-                (bx - bar_px, by),
-                (bx, by),
                 (bx, by - 5),
+                (bx, by),
+                (bx + bar_px, by),
+                (bx + bar_px, by - 5),
             ],
             BLACK.stroke_width(2),
         ))?;
-        let stands = |scale: f64, unit: &str| {
-            if scale > 0.0 {
-                format!("{} {unit}", num(length / scale))
-            } else {
-                format!("0 {unit}")
-            }
-        };
         root.draw_text(
-            &format!(
-                "{} m ≙ {}, {}",
-                num(length),
-                stands(self.scales.force, "N/m"),
-                stands(self.scales.moment, "N·m/m")
-            ),
-            &anchored(14.0, HPos::Right, VPos::Bottom),
-            (bx, by - 9),
+            &format!("{} m", num(length)),
+            &anchored(14.0, HPos::Center, VPos::Bottom),
+            (bx + bar_px / 2, by - 6),
         )?;
+        let stands = |scale: f64, unit: &str, what: &str| {
+            let value = if scale > 0.0 {
+                num(length / scale)
+            } else {
+                "0".to_string()
+            };
+            format!("≙ {value} {unit} ({what})")
+        };
+        for (k, line) in [
+            stands(self.scales.force, "N/m", "forces"),
+            stands(self.scales.moment, "N·m/m", "moments"),
+        ]
+        .iter()
+        .enumerate()
+        {
+            root.draw_text(
+                line,
+                &anchored(14.0, HPos::Left, VPos::Top),
+                (bx, by + 8 + 20 * k as i32),
+            )?;
+        }
 
         // Caption.
         for (k, line) in self.caption().iter().enumerate() {
@@ -1151,7 +1246,7 @@ mod tests {
     use super::*;
     use linkload::{
         Body, Cycle, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, MotionLaw,
-        Robot, Shape, VAxis,
+        VAxis,
     };
     use std::f64::consts::FRAC_PI_2;
 
@@ -1427,73 +1522,6 @@ mod tests {
         let (_, _, pixels) = decode(&along.bytes);
         assert!(share(&pixels, near(hex(LINK_COLOURS[0]))) > 0.0005);
         assert!(share(&pixels, near(hex(LINK_COLOURS[1]))) > 0.0005);
-    }
-
-    #[test]
-    fn figures_crop_tmp() {
-        let Ok(spec) = std::env::var("CROP") else {
-            return;
-        };
-        let v: Vec<&str> = spec.split(',').collect();
-        let (file, x0, y0, cw, ch): (&str, usize, usize, usize, usize) = (
-            v[0],
-            v[1].parse().expect("x"),
-            v[2].parse().expect("x"),
-            v[3].parse().expect("x"),
-            v[4].parse().expect("x"),
-        );
-        let (w, _, px) = decode(&std::fs::read(file).expect("read"));
-        let k = 3;
-        let mut out = Vec::new();
-        for y in 0..ch * k {
-            for x in 0..cw * k {
-                let p = px[(y0 + y / k) * w as usize + x0 + x / k];
-                out.extend_from_slice(&p);
-            }
-        }
-        let mut bytes = Vec::new();
-        let mut e = png::Encoder::new(&mut bytes, (cw * k) as u32, (ch * k) as u32);
-        e.set_color(png::ColorType::Rgb);
-        e.set_depth(png::BitDepth::Eight);
-        let mut wr = e.write_header().expect("h");
-        wr.write_image_data(&out).expect("d");
-        wr.finish().expect("f");
-        std::fs::write(
-            std::env::var("CROP_OUT").unwrap_or_else(|_| "/tmp/figs/crop.png".into()),
-            bytes,
-        )
-        .expect("w");
-    }
-
-    #[test]
-    fn figures_dump_tmp() {
-        let model = model();
-        let recording = recorded(&model);
-        std::fs::create_dir_all("/tmp/figs").expect("dir");
-        for view in figure::VIEWS {
-            for format in [Format::Png, Format::Svg] {
-                for f in render(&model, &recording, &options(), format, 18, view).expect("r") {
-                    std::fs::write(format!("/tmp/figs/{}", f.name), &f.bytes).expect("w");
-                }
-            }
-        }
-        for ex in ["rrrrt", "ur5", "rttt"] {
-            let loaded = crate::load(std::path::Path::new(&format!("../../examples/{ex}.toml")))
-                .expect("load");
-            let model = loaded.model;
-            let recording = recorded(&model);
-            let k = model.cycle().steps / 3;
-            for view in figure::VIEWS {
-                let t = std::time::Instant::now();
-                for f in render(&model, &recording, &options(), Format::Png, k, view).expect("r") {
-                    std::fs::write(format!("/tmp/figs/{ex}_{}", f.name), &f.bytes).expect("w");
-                }
-                eprintln!("{ex} {view} png {:?}", t.elapsed());
-                for f in render(&model, &recording, &options(), Format::Svg, k, view).expect("r") {
-                    std::fs::write(format!("/tmp/figs/{ex}_{}", f.name), &f.bytes).expect("w");
-                }
-            }
-        }
     }
 
     #[test]

@@ -3,9 +3,11 @@
 //! construction, and never changes afterwards; everything derived from it
 //! (section axes, mass per length, slice inertia) is computed then.
 
+mod mass;
 mod material;
 mod section;
 
+pub use mass::PointMass;
 pub use material::{MassDensity, Material, PRESETS, Preset};
 pub use section::Shape;
 
@@ -307,6 +309,8 @@ pub struct Robot {
     links: Vec<Link>,
     props: Vec<LinkProps>,
     warnings: Vec<Warning>,
+    masses: Vec<Vec<PointMass>>,
+    payload: Option<PointMass>,
 }
 
 /// Relative difference past which an area override draws a warning.
@@ -358,12 +362,67 @@ impl Robot {
                 ..p
             });
         }
+        let masses = vec![Vec::new(); links.len()];
         Ok(Robot {
             gravity,
             links,
             props,
             warnings,
+            masses,
+            payload: None,
         })
+    }
+
+    /// The same robot with a concentrated mass on link `link` (numbered from
+    /// 1), at a point of that link's frame.
+    ///
+    /// # Errors
+    /// `link[i].masses[k].…` for a non-physical mass, or `link[i]` for a link
+    /// that does not exist.
+    pub fn with_point_mass(mut self, link: usize, mass: PointMass) -> Result<Robot, ModelError> {
+        if link == 0 || link > self.dof() {
+            return Err(ModelError::new(
+                format!("link[{link}]"),
+                format!("the robot has links 1 to {}", self.dof()),
+            ));
+        }
+        let slot = &mut self.masses[link - 1];
+        mass.validate()
+            .map_err(|e| e.within(&format!("link[{link}].masses[{}]", slot.len() + 1)))?;
+        slot.push(mass);
+        Ok(self)
+    }
+
+    /// The same robot carrying `payload` at the gripper (its position in
+    /// frame n), or none.
+    ///
+    /// # Errors
+    /// `payload.…` for a non-physical payload.
+    pub fn with_payload(mut self, payload: Option<PointMass>) -> Result<Robot, ModelError> {
+        if let Some(p) = &payload {
+            p.validate().map_err(|e| e.within("payload"))?;
+        }
+        self.payload = payload;
+        Ok(self)
+    }
+
+    /// The concentrated masses on link `i` (index from 0), without the payload.
+    pub fn point_masses(&self, i: usize) -> &[PointMass] {
+        &self.masses[i]
+    }
+
+    /// The payload at the gripper, if any (in frame n).
+    pub fn payload(&self) -> Option<&PointMass> {
+        self.payload.as_ref()
+    }
+
+    /// Every concentrated mass of link `i` (index from 0): its own, then the
+    /// payload for the last link.
+    pub fn all_masses(&self, i: usize) -> impl Iterator<Item = &PointMass> {
+        let payload = (i + 1 == self.dof())
+            .then_some(self.payload.as_ref())
+            .flatten();
+        self.masses[i].iter().chain(payload)
     }
 
     /// Number of joints (and links), n.
@@ -391,9 +450,17 @@ impl Robot {
         &self.warnings
     }
 
-    /// Total mass of the link bodies, kg.
+    /// Total mass of the link bodies, kg (without concentrated masses).
     pub fn total_mass(&self) -> f64 {
         self.props.iter().map(|p| p.mass).sum()
+    }
+
+    /// Total of the concentrated masses on the links and the payload, kg.
+    pub fn concentrated_mass(&self) -> f64 {
+        (0..self.dof())
+            .flat_map(|i| self.all_masses(i))
+            .map(|m| m.mass)
+            .sum()
     }
 }
 

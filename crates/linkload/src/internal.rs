@@ -1,0 +1,427 @@
+//! Internal forces along the links, joint reactions and actuator efforts
+//! (SPEC §5), in closed form.
+//!
+//! At the cut at arclength s of link i, the internal wrench is the resultant,
+//! about the section centroid P(s), of every load on the part of the arm
+//! outboard of the cut: the rest of link i's distributed loads, the
+//! concentrated masses of link i beyond the cut, and everything beyond the
+//! centerline's end (the downstream links and their masses, the payload),
+//! carried across the rigid massless connectors. It is the wrench the
+//! outboard part exerts on the inboard part, so in section axes N = S·u is
+//! positive in tension.
+//!
+//! Along a straight link F(x) = F₀ + F₁x and M is uniform, so between two
+//! concentrated masses the resultant force is a quadratic and the moment a
+//! cubic in s. With `r_m` the position of a mass relative to the centerline
+//! start and (S_e, M_e) the wrench beyond the end about P(L):
+//!
+//! ```text
+//! S(s) = S_e + ΣF_m + F₀(L − s) + F₁(L² − s²)/2
+//! M(s) = M_e + (L − s) u × S_e + Σ(r_m × F_m + M_m) − s u × ΣF_m
+//!        + u × F₀ (L − s)²/2 + u × F₁ (L³/3 − L²s/2 + s³/6) + M (L − s)
+//! ```
+//!
+//! A concentrated mass of link i acts at the section its centre projects on
+//! (`s_m = r_m·u`): cuts at s < s_m have it outboard. A mass projecting
+//! before the start (s_m ≤ 0) loads joint i directly; one beyond the end acts
+//! on every cut.
+
+use crate::kinematics::{FrameState, Workspace};
+use crate::model::{JointType, PointMass, Robot};
+use crate::poly::Cubic;
+use crate::{Mat3, Vec3};
+
+/// The six internal forces of one section, in section axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SectionWrench {
+    /// `(N, Qv, Qw)`: normal force (tension positive) and shear forces, N.
+    pub force: Vec3,
+    /// `(T, Mv, Mw)`: torque about u and bending moments about v and w, N·m.
+    pub moment: Vec3,
+}
+
+/// One of the six internal-force components.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum InternalComponent {
+    /// Normal force N (tension positive), N.
+    N,
+    /// Shear force along v, Qv, N.
+    Qv,
+    /// Shear force along w, Qw, N.
+    Qw,
+    /// Torque T about u, N·m.
+    T,
+    /// Bending moment about v, Mv, N·m.
+    Mv,
+    /// Bending moment about w, Mw, N·m.
+    Mw,
+}
+
+impl InternalComponent {
+    /// All six, in output order.
+    pub const ALL: [InternalComponent; 6] = [
+        InternalComponent::N,
+        InternalComponent::Qv,
+        InternalComponent::Qw,
+        InternalComponent::T,
+        InternalComponent::Mv,
+        InternalComponent::Mw,
+    ];
+
+    /// Column name used in outputs (`n`, `qv`, `qw`, `t_u`, `mv`, `mw`).
+    pub fn key(self) -> &'static str {
+        match self {
+            InternalComponent::N => "n",
+            InternalComponent::Qv => "qv",
+            InternalComponent::Qw => "qw",
+            InternalComponent::T => "t_u",
+            InternalComponent::Mv => "mv",
+            InternalComponent::Mw => "mw",
+        }
+    }
+
+    /// Symbol for tables and legends.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            InternalComponent::N => "N",
+            InternalComponent::Qv => "Qv",
+            InternalComponent::Qw => "Qw",
+            InternalComponent::T => "T",
+            InternalComponent::Mv => "Mv",
+            InternalComponent::Mw => "Mw",
+        }
+    }
+
+    /// SI unit.
+    pub fn unit(self) -> &'static str {
+        match self {
+            InternalComponent::N | InternalComponent::Qv | InternalComponent::Qw => "N",
+            _ => "N·m",
+        }
+    }
+
+    /// The component of a section wrench.
+    pub fn of(self, w: &SectionWrench) -> f64 {
+        match self {
+            InternalComponent::N => w.force.x,
+            InternalComponent::Qv => w.force.y,
+            InternalComponent::Qw => w.force.z,
+            InternalComponent::T => w.moment.x,
+            InternalComponent::Mv => w.moment.y,
+            InternalComponent::Mw => w.moment.z,
+        }
+    }
+
+    /// Index in [`InternalComponent::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// The internal forces of a link over `[s0, s1]`, between two concentrated
+/// masses, as polynomials in s with coefficients in section axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Piece {
+    /// Start of the piece, m.
+    pub s0: f64,
+    /// End of the piece, m.
+    pub s1: f64,
+    /// `(N, Qv, Qw)(s) = f[0] + f[1] s + f[2] s²`, N.
+    pub force: [Vec3; 3],
+    /// `(T, Mv, Mw)(s) = m[0] + m[1] s + m[2] s² + m[3] s³`, N·m.
+    pub moment: [Vec3; 4],
+}
+
+impl Piece {
+    /// The six internal forces at `s` (m).
+    pub fn at(&self, s: f64) -> SectionWrench {
+        let f = &self.force;
+        let m = &self.moment;
+        SectionWrench {
+            force: f[0] + (f[1] + f[2] * s) * s,
+            moment: m[0] + (m[1] + (m[2] + m[3] * s) * s) * s,
+        }
+    }
+
+    /// Component `c` as a polynomial in s.
+    pub fn polynomial(&self, c: InternalComponent) -> Cubic {
+        let k = c.index() % 3;
+        if c.index() < 3 {
+            Cubic([self.force[0][k], self.force[1][k], self.force[2][k], 0.0])
+        } else {
+            Cubic([
+                self.moment[0][k],
+                self.moment[1][k],
+                self.moment[2][k],
+                self.moment[3][k],
+            ])
+        }
+    }
+}
+
+/// The internal forces of one link at one instant.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LinkInternal {
+    /// Pieces in order of s, covering [0, L].
+    pub pieces: Vec<Piece>,
+}
+
+impl LinkInternal {
+    /// The piece holding `s`: the one starting at or before it (the last
+    /// piece holds s = L). At a concentrated mass this is the value just
+    /// outboard of it.
+    pub fn piece_at(&self, s: f64) -> &Piece {
+        let k = self.pieces.partition_point(|p| p.s1 <= s);
+        &self.pieces[k.min(self.pieces.len() - 1)]
+    }
+
+    /// The six internal forces at `s` (m).
+    pub fn at(&self, s: f64) -> SectionWrench {
+        self.piece_at(s).at(s)
+    }
+
+    /// The exact smallest and largest value of component `c` along the
+    /// link, with where: `((min, s), (max, s))`. Both one-sided values at a
+    /// concentrated mass count.
+    pub fn extremes(&self, c: InternalComponent) -> ((f64, f64), (f64, f64)) {
+        let mut lo = (f64::INFINITY, 0.0);
+        let mut hi = (f64::NEG_INFINITY, 0.0);
+        for piece in &self.pieces {
+            let ((a, sa), (b, sb)) = piece.polynomial(c).extremes(piece.s0, piece.s1);
+            if a < lo.0 {
+                lo = (a, sa);
+            }
+            if b > hi.0 {
+                hi = (b, sb);
+            }
+        }
+        (lo, hi)
+    }
+}
+
+/// The wrench that link i−1 exerts on link i through joint i, in the base
+/// frame: the negative of everything outboard of the joint.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointReaction {
+    /// Force, N.
+    pub force_base: Vec3,
+    /// Moment about O_{i−1}, N·m.
+    pub moment_base: Vec3,
+    /// Its component on the joint axis z_{i−1}: the torque (revolute, N·m)
+    /// or force (prismatic, N) the actuator supplies.
+    pub effort: f64,
+}
+
+/// Per-link buffers of the internal-force computation, sized once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InternalBuffers {
+    /// Internal forces of each link.
+    pub links: Vec<LinkInternal>,
+    /// Reaction of each joint.
+    pub joints: Vec<JointReaction>,
+    /// Per link: indices of its concentrated masses sorted by s_m, with s_m.
+    order: Vec<Vec<(f64, usize)>>,
+    /// Per link, for each concentrated mass: its gravity-plus-d'Alembert
+    /// force (frame i, N), its moment about the centerline start (N·m).
+    mass_loads: Vec<Vec<(Vec3, Vec3)>>,
+}
+
+impl InternalBuffers {
+    /// Buffers for `robot`.
+    pub fn new(robot: &Robot) -> InternalBuffers {
+        let n = robot.dof();
+        let mut order = Vec::with_capacity(n);
+        let mut links = Vec::with_capacity(n);
+        let mut mass_loads = Vec::with_capacity(n);
+        for i in 0..n {
+            let body = &robot.links()[i].body;
+            let u = robot.props()[i].axes.u;
+            let mut sorted: Vec<(f64, usize)> = robot
+                .all_masses(i)
+                .enumerate()
+                .map(|(k, m)| ((m.position_local - body.start).dot(&u), k))
+                .collect();
+            sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+            links.push(LinkInternal {
+                pieces: Vec::with_capacity(sorted.len() + 1),
+            });
+            mass_loads.push(vec![(Vec3::zeros(), Vec3::zeros()); sorted.len()]);
+            order.push(sorted);
+        }
+        InternalBuffers {
+            links,
+            joints: vec![JointReaction::default(); n],
+            order,
+            mass_loads,
+        }
+    }
+}
+
+/// Gravity plus d'Alembert load of a concentrated mass in its link's frame:
+/// force (N) and moment about its centre (N·m).
+fn mass_load(
+    mass: &PointMass,
+    frame: &FrameState,
+    gravity_local: &Vec3,
+    omega: &Vec3,
+    epsilon: &Vec3,
+) -> (Vec3, Vec3) {
+    let accel = frame.to_local(&frame.point_accel(&mass.position_local));
+    let force = (gravity_local - accel) * mass.mass;
+    let i: &Mat3 = &mass.inertia_local;
+    let moment = -(i * epsilon + omega.cross(&(i * omega)));
+    (force, moment)
+}
+
+/// Fills `ws.internal` with the internal forces of every link and the
+/// reaction of every joint, from the frames and distributed loads in `ws`
+/// (run the kinematics and [`crate::loads::distributed_loads`] first).
+/// Allocates nothing.
+pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
+    let Workspace {
+        frames,
+        loads,
+        internal: buffers,
+        ..
+    } = ws;
+    let n = robot.dof();
+    let gravity = robot.gravity();
+    // What lies beyond the end of the current link: force and moment about
+    // `carry_point`, all in the base frame.
+    let mut carry_force = Vec3::zeros();
+    let mut carry_moment = Vec3::zeros();
+    let mut carry_point = Vec3::zeros();
+    for i in (0..n).rev() {
+        let link = &robot.links()[i];
+        let props = &robot.props()[i];
+        let frame = &frames[i];
+        let loads = &loads[i];
+        let axes = &props.axes;
+        let (u, length) = (axes.u, props.length);
+        let to_axes = |x: Vec3| axes.components(&x);
+
+        // The wrench beyond the centerline's end, about P(L), in frame i.
+        let end_base = frame.point_position(&link.body.end);
+        let s_end = frame.to_local(&carry_force);
+        let m_end = frame.to_local(&(carry_moment + (carry_point - end_base).cross(&carry_force)));
+
+        // Loads of the concentrated masses.
+        let omega = frame.to_local(&frame.omega_base);
+        let epsilon = frame.to_local(&frame.epsilon_base);
+        let g_local = frame.to_local(&gravity);
+        for (slot, m) in buffers.mass_loads[i].iter_mut().zip(robot.all_masses(i)) {
+            let (force, moment) = mass_load(m, frame, &g_local, &omega, &epsilon);
+            let r = m.position_local - link.body.start;
+            *slot = (force, r.cross(&force) + moment);
+        }
+
+        // Sums over the masses outboard of the current piece.
+        let order = &buffers.order[i];
+        let mut sum_force = Vec3::zeros();
+        let mut sum_moment = Vec3::zeros(); // Σ (r_m × F_m + M_m), about the centerline start
+        let mut k = order.len();
+        let mass_loads = &buffers.mass_loads[i];
+        let add_mass = |k: usize, sum_force: &mut Vec3, sum_moment: &mut Vec3| {
+            let (force, moment) = mass_loads[order[k].1];
+            *sum_force += force;
+            *sum_moment += moment;
+        };
+        // Masses at or beyond the end act on every cut.
+        while k > 0 && order[k - 1].0 >= length {
+            k -= 1;
+            add_mass(k, &mut sum_force, &mut sum_moment);
+        }
+        let (f0, f1, m) = (
+            loads.force_start_local,
+            loads.force_slope_local,
+            loads.moment_local,
+        );
+        let pieces = &mut buffers.links[i].pieces;
+        pieces.clear();
+        let mut s1 = length;
+        loop {
+            // This piece runs from the next mass inward (or the start) to s1.
+            let s0 = if k > 0 && order[k - 1].0 > 0.0 {
+                order[k - 1].0
+            } else {
+                0.0
+            };
+            let outboard = s_end + sum_force;
+            let force = [
+                outboard + f0 * length + f1 * (length * length / 2.0),
+                -f0,
+                -f1 / 2.0,
+            ];
+            let u_s_end = u.cross(&s_end);
+            let u_f0 = u.cross(&f0);
+            let u_f1 = u.cross(&f1);
+            let moment = [
+                m_end
+                    + u_s_end * length
+                    + sum_moment
+                    + u_f0 * (length * length / 2.0)
+                    + u_f1 * (length * length * length / 3.0)
+                    + m * length,
+                -u_s_end - u.cross(&sum_force) - u_f0 * length - u_f1 * (length * length / 2.0) - m,
+                u_f0 / 2.0,
+                u_f1 / 6.0,
+            ];
+            pieces.push(Piece {
+                s0,
+                s1,
+                force: force.map(to_axes),
+                moment: moment.map(to_axes),
+            });
+            if s0 <= 0.0 {
+                break;
+            }
+            // Cross the mass at s0: it is outboard of every cut further in.
+            while k > 0 && order[k - 1].0 >= s0 {
+                k -= 1;
+                add_mass(k, &mut sum_force, &mut sum_moment);
+            }
+            s1 = s0;
+        }
+        pieces.reverse();
+
+        // Everything outboard of joint i: the link from s = 0⁺ plus the masses
+        // that project before its start, about the centerline start.
+        while k > 0 {
+            k -= 1;
+            add_mass(k, &mut sum_force, &mut sum_moment);
+        }
+        let total_force_local = s_end
+            + sum_force
+            + f0 * length
+            + f1 * (length * length / 2.0);
+        let total_moment_local = m_end
+            + u.cross(&s_end) * length
+            + sum_moment
+            + u.cross(&f0) * (length * length / 2.0)
+            + u.cross(&f1) * (length * length * length / 3.0)
+            + m * length;
+        let start_base = frame.point_position(&link.body.start);
+        carry_force = frame.rotation_base * total_force_local;
+        carry_moment = frame.rotation_base * total_moment_local;
+        carry_point = start_base;
+
+        // Joint i: on the axis z_{i−1} through O_{i−1}.
+        let (origin_before, axis) = if i == 0 {
+            (Vec3::zeros(), Vec3::z())
+        } else {
+            let before = &frames[i - 1];
+            (before.origin_base, before.rotation_base.column(2).into_owned())
+        };
+        let force_base = -carry_force;
+        let moment_base = -(carry_moment + (carry_point - origin_before).cross(&carry_force));
+        let effort = match link.joint.kind {
+            JointType::Revolute => moment_base.dot(&axis),
+            JointType::Prismatic => force_base.dot(&axis),
+        };
+        buffers.joints[i] = JointReaction {
+            force_base,
+            moment_base,
+            effort,
+        };
+    }
+}
