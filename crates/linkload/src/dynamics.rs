@@ -85,6 +85,20 @@ impl RigidBody {
         }
     }
 
+    /// Link `i`'s whole rigid body (index from 0): its bar ([`Self::of_bar`])
+    /// combined with every concentrated mass the model puts on it, and with
+    /// the payload for the last link ([`Robot::all_masses`]).
+    ///
+    /// # Panics
+    /// If `i` is not a link of `robot`.
+    pub fn of_link(robot: &Robot, i: usize) -> RigidBody {
+        robot
+            .all_masses(i)
+            .fold(RigidBody::of_bar(robot, i), |body, m| {
+                body.combine(&RigidBody::point(m.mass, m.position_local, m.inertia_local))
+            })
+    }
+
     /// A point mass `mass` (kg) at `at_local` (m, frame i), with its own
     /// inertia `inertia` about that point (kg·m², frame i axes; zero for a
     /// true point).
@@ -238,7 +252,7 @@ fn backward(
         let inertia = body.inertia_rotated(&frame.rotation_base);
         let omega = frame.omega_base;
         let net_force = (accel_com - gravity) * body.mass;
-        let net_moment = inertia * frame.epsilon_base ;
+        let net_moment = inertia * frame.epsilon_base + omega.cross(&(inertia * omega));
 
         let force = net_force + force_next;
         let moment = net_moment

@@ -388,7 +388,7 @@ impl MotionLaw {
     /// rad or m), with the given end conditions.
     ///
     /// Needs at least 2 points, as many values as times, finite values and
-    /// finite, strictly increasing times. Outside [times[0], times[last]] the
+    /// finite, strictly increasing times. Outside `[times[0], times[last]]` the
     /// end value is held (q̇ = q̈ = 0). A two-point natural spline is a
     /// straight line; a two-point clamped spline is the rest-to-rest cubic.
     pub fn spline(times: Vec<f64>, values: Vec<f64>, ends: SplineEnds) -> Result<Self, ModelError> {

@@ -1,17 +1,16 @@
 //! Rigid-body inverse dynamics (`linkload::dynamics`): the efforts of a
 //! UR5-like arm against Pinocchio's RNEA (an independent implementation),
 //! hand-solved cases, the parallel-axis theorem of `RigidBody::combine`, and
-//! three cross-checks on random arms: the joint reactions equal minus the
-//! integrated distributed loads of everything outboard (SPEC §5), the power
+//! four cross-checks on random arms: the joint reactions equal minus the
+//! integrated distributed loads of everything outboard (SPEC §5), they equal
+//! the reactions of `linkload::internal` with point masses and a payload, the power
 //! of the efforts equals the rate of change of the arm's energy, and the mass
 //! matrix read off the efforts is symmetric.
 
-use linkload::dynamics::{
-    JointWrench, RigidBody, inverse_dynamics, joint_reactions,
-};
+use linkload::dynamics::{JointWrench, RigidBody, inverse_dynamics, joint_reactions};
 use linkload::{
-    Body, Dh, Joint, JointLimits, JointState, JointType, Link, Mat3, MassDensity, Material, Robot,
-    Shape, VAxis, Vec3, Workspace,
+    Body, Dh, Joint, JointLimits, JointState, JointType, Link, MassDensity, Mat3, Material,
+    PointMass, Robot, Shape, VAxis, Vec3, Workspace,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -557,15 +556,26 @@ fn combine_of_point_masses_is_the_direct_sum() {
     assert_close("mass", combined.mass, mass, 1e-14 * mass);
     assert_close_vec("centre", &combined.com_local, &com, 1e-15);
     let diff = (combined.inertia_com_local - inertia).abs().max();
-    assert!(diff <= 1e-14 * inertia.abs().max(), "{combined:?} vs {inertia:?}");
-    assert_eq!(combined.inertia_com_local, combined.inertia_com_local.transpose());
+    assert!(
+        diff <= 1e-14 * inertia.abs().max(),
+        "{combined:?} vs {inertia:?}"
+    );
+    assert_eq!(
+        combined.inertia_com_local,
+        combined.inertia_com_local.transpose()
+    );
 
     // Own inertias add on top, unchanged by the shift.
     let own = Mat3::new(0.3, 0.01, 0.0, 0.01, 0.2, -0.02, 0.0, -0.02, 0.1);
-    let with_own = RigidBody::point(1.5, points[0].1, own)
-        .combine(&RigidBody::point(0.7, points[1].1, own * 2.0));
+    let with_own = RigidBody::point(1.5, points[0].1, own).combine(&RigidBody::point(
+        0.7,
+        points[1].1,
+        own * 2.0,
+    ));
     let (_, _, direct) = point_cloud(&points[..2]);
-    let diff = (with_own.inertia_com_local - (direct + own * 3.0)).abs().max();
+    let diff = (with_own.inertia_com_local - (direct + own * 3.0))
+        .abs()
+        .max();
     assert!(diff <= 1e-14, "own inertias: {with_own:?}");
 
     // A massless body changes nothing.
@@ -584,7 +594,16 @@ fn combine_of_two_half_bars_is_the_whole_bar() {
         Vec3::new(0.0, 0.0, -G),
         [(start, end), (start, middle), (middle, end)]
             .into_iter()
-            .map(|(s, e)| link(JointType::Revolute, dh(0.0, 0.0, 0.0, 0.0), s, e, shape, 2700.0))
+            .map(|(s, e)| {
+                link(
+                    JointType::Revolute,
+                    dh(0.0, 0.0, 0.0, 0.0),
+                    s,
+                    e,
+                    shape,
+                    2700.0,
+                )
+            })
             .collect(),
     )
     .expect("valid");
@@ -593,7 +612,9 @@ fn combine_of_two_half_bars_is_the_whole_bar() {
     assert_close("mass", parts.mass, whole.mass, 1e-14 * whole.mass);
     assert_close_vec("centre", &parts.com_local, &whole.com_local, 1e-15);
     let scale = whole.inertia_com_local.abs().max();
-    let diff = (parts.inertia_com_local - whole.inertia_com_local).abs().max();
+    let diff = (parts.inertia_com_local - whole.inertia_com_local)
+        .abs()
+        .max();
     assert!(diff <= 1e-14 * scale, "{parts:?} vs {whole:?}");
 }
 
@@ -618,10 +639,19 @@ fn random_link() -> impl Strategy<Value = Link> {
         ],
         1000.0..8000.0f64,
     )
-        .prop_map(|(kind, (theta, d, a, alpha), (x, y, z), (dir, len), shape, rho)| {
-            let start = Vec3::new(x, y, z);
-            link(kind, dh(theta, d, a, alpha), start, start + dir * len, shape, rho)
-        })
+        .prop_map(
+            |(kind, (theta, d, a, alpha), (x, y, z), (dir, len), shape, rho)| {
+                let start = Vec3::new(x, y, z);
+                link(
+                    kind,
+                    dh(theta, d, a, alpha),
+                    start,
+                    start + dir * len,
+                    shape,
+                    rho,
+                )
+            },
+        )
 }
 
 /// A random arm of 1–6 links, random gravity, and a random state of every
@@ -683,6 +713,40 @@ fn gauss2(length: f64) -> [(f64, f64); 2] {
     [(half - offset, half), (half + offset, half)]
 }
 
+/// A concentrated mass with a physical diagonal inertia (each principal
+/// moment within a factor 2 of the others, so the triangle inequality holds).
+fn point_mass() -> impl Strategy<Value = PointMass> {
+    (
+        0.1..5.0f64,
+        (-0.5..0.5f64, -0.5..0.5f64, -0.5..0.5f64),
+        (0.01..0.02f64, 0.01..0.02f64, 0.01..0.02f64),
+    )
+        .prop_map(|(mass, (x, y, z), (a, b, c))| PointMass {
+            name: "mass".into(),
+            mass,
+            position_local: Vec3::new(x, y, z),
+            inertia_local: Mat3::from_diagonal(&Vec3::new(a, b, c)),
+        })
+}
+
+/// A random case with 0–2 concentrated masses on random links and maybe a
+/// payload.
+fn random_case_with_masses() -> impl Strategy<Value = (Robot, Vec<JointState>)> {
+    (
+        random_case(),
+        prop::collection::vec((0usize..6, point_mass()), 0..=2),
+        prop::option::of(point_mass()),
+    )
+        .prop_map(|((robot, states), masses, payload)| {
+            let n = robot.dof();
+            let mut robot = masses.into_iter().fold(robot, |r, (k, m)| {
+                r.with_point_mass(k % n + 1, m).expect("valid mass")
+            });
+            robot = robot.with_payload(payload).expect("valid payload");
+            (robot, states)
+        })
+}
+
 proptest! {
     #![proptest_config(seeded(300, 0x5eed_00d1))]
 
@@ -702,7 +766,7 @@ proptest! {
         joint_reactions(&robot, &bodies, &ws, &mut wrenches, &mut tau);
         let (force_scale, moment_scale) = scales(&robot, &bodies, &ws);
 
-        for i in 0..n {
+        for (i, wrench) in wrenches.iter().enumerate() {
             let origin_prev = if i == 0 { Vec3::zeros() } else { ws.frames[i - 1].origin_base };
             let mut force = Vec3::zeros();
             let mut moment = Vec3::zeros();
@@ -718,12 +782,48 @@ proptest! {
                 }
             }
             prop_assert!(
-                (wrenches[i].force_base + force).norm() <= 1e-9 * force_scale,
-                "joint {}: force {:?} vs −∫F {:?}", i + 1, wrenches[i].force_base, -force
+                (wrench.force_base + force).norm() <= 1e-9 * force_scale,
+                "joint {}: force {:?} vs −∫F {:?}", i + 1, wrench.force_base, -force
             );
             prop_assert!(
-                (wrenches[i].moment_base + moment).norm() <= 1e-9 * moment_scale,
-                "joint {}: moment {:?} vs −∫(r×F + M) {:?}", i + 1, wrenches[i].moment_base, -moment
+                (wrench.moment_base + moment).norm() <= 1e-9 * moment_scale,
+                "joint {}: moment {:?} vs −∫(r×F + M) {:?}", i + 1, wrench.moment_base, -moment
+            );
+        }
+    }
+
+    /// The rigid-body recursion with `RigidBody::of_link` (bars, point masses
+    /// and payload) gives the same reactions and efforts as the internal
+    /// forces of `linkload::internal`, which integrate the distributed loads.
+    #[test]
+    fn reactions_equal_those_of_the_internal_forces((robot, states) in random_case_with_masses()) {
+        let n = robot.dof();
+        let bodies: Vec<RigidBody> = (0..n).map(|i| RigidBody::of_link(&robot, i)).collect();
+        let mut ws = Workspace::new(&robot);
+        ws.joints.copy_from_slice(&states);
+        linkload::kinematics(&robot, &mut ws);
+        linkload::distributed_loads(&robot, &mut ws);
+        linkload::internal::internal_forces(&robot, &mut ws);
+        let mut wrenches = vec![JointWrench::default(); n];
+        let mut tau = vec![0.0; n];
+        joint_reactions(&robot, &bodies, &ws, &mut wrenches, &mut tau);
+        let (force_scale, moment_scale) = scales(&robot, &bodies, &ws);
+        for (i, (wrench, theirs)) in wrenches.iter().zip(&ws.internal.joints).enumerate() {
+            prop_assert!(
+                (wrench.force_base - theirs.force_base).norm() <= 1e-9 * force_scale,
+                "joint {}: force {:?} vs internal {:?}", i + 1, wrench.force_base, theirs.force_base
+            );
+            prop_assert!(
+                (wrench.moment_base - theirs.moment_base).norm() <= 1e-9 * moment_scale,
+                "joint {}: moment {:?} vs internal {:?}", i + 1, wrench.moment_base, theirs.moment_base
+            );
+            let scale = match robot.links()[i].joint.kind {
+                JointType::Revolute => moment_scale,
+                JointType::Prismatic => force_scale,
+            };
+            prop_assert!(
+                (tau[i] - theirs.effort).abs() <= 1e-9 * scale,
+                "joint {}: effort {} vs internal {}", i + 1, tau[i], theirs.effort
             );
         }
     }
@@ -778,12 +878,13 @@ proptest! {
         let largest = columns.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
         let bias_scale = bias.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let tol = 1e-10 * (largest + bias_scale) + 1e-300;
-        for j in 0..n {
-            prop_assert!(columns[j][j] > 0.0, "M[{j}][{j}] = {}", columns[j][j]);
-            for k in 0..j {
+        // columns[j][k] is M[k][j].
+        for (j, column) in columns.iter().enumerate() {
+            prop_assert!(column[j] > 0.0, "M[{j}][{j}] = {}", column[j]);
+            for (k, other) in columns.iter().enumerate().take(j) {
                 prop_assert!(
-                    (columns[j][k] - columns[k][j]).abs() <= tol,
-                    "M[{k}][{j}] = {} vs M[{j}][{k}] = {}", columns[j][k], columns[k][j]
+                    (column[k] - other[j]).abs() <= tol,
+                    "M[{k}][{j}] = {} vs M[{j}][{k}] = {}", column[k], other[j]
                 );
             }
         }

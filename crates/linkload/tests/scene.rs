@@ -39,7 +39,7 @@ proptest! {
                 let along = r.dot(&u);
                 // Vertices come as a ring at s = 0 then one at s = L, per outline.
                 let ring = k / outline.outer.len();
-                let s = if ring % 2 == 0 { 0.0 } else { props.length };
+                let s = if ring.is_multiple_of(2) { 0.0 } else { props.length };
                 let (a, b) = expected[(k % outline.outer.len()) + if ring >= 2 { outline.outer.len() } else { 0 }];
                 prop_assert!((along - s).abs() <= ROUND_OFF * size, "link {}: vertex {k} at s = {along}, expected {s}", i + 1);
                 prop_assert!((r.dot(&v) - a).abs() <= ROUND_OFF * size && (r.dot(&w) - b).abs() <= ROUND_OFF * size,

@@ -2,13 +2,14 @@
 //! SI here, once, and every key that does not fit its table is named.
 
 use super::raw::{
-    AngleUnit, AxisName, FORMAT_VERSION, JointKind, LawKind, RawLink, RawMaterial, RawModel,
+    AngleUnit, AxisName, FORMAT_VERSION, JointKind, LawKind, RawLink, RawMass, RawMaterial,
+    RawModel,
     RawMotion, RawSection, ShapeKind, SplineEndsName,
 };
 use linkload::model::PRESETS;
 use linkload::{
-    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, Model, ModelError,
-    MotionLaw, Robot, Shape, SplineEnds, VAxis, Vec3,
+    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, Mat3, MassDensity, Material, Model,
+    ModelError, MotionLaw, PointMass, Robot, Shape, SplineEnds, VAxis, Vec3,
 };
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -42,7 +43,19 @@ pub fn to_model(raw: RawModel, base_dir: &Path) -> Result<Model, ModelError> {
         motion.push(law);
     }
     let gravity = Vec3::from(raw.gravity.unwrap_or(DEFAULT_GRAVITY));
-    let robot = Robot::new(gravity, links)?;
+    let mut robot = Robot::new(gravity, links)?;
+    for (k, link) in raw.link.iter().enumerate() {
+        for (j, m) in link.masses.iter().enumerate() {
+            let prefix = format!("link[{}].masses[{}]", k + 1, j + 1);
+            let mass = point_mass(m, &format!("mass {} of link {}", j + 1, k + 1))
+                .map_err(|e| e.within(&prefix))?;
+            robot = robot.with_point_mass(k + 1, mass)?;
+        }
+    }
+    if let Some(p) = &raw.payload {
+        let payload = point_mass(p, "payload").map_err(|e| e.within("payload"))?;
+        robot = robot.with_payload(Some(payload))?;
+    }
     let cycle = Cycle {
         duration: raw.cycle.duration,
         steps: raw.cycle.steps,
@@ -107,6 +120,32 @@ fn build_materials(
         out.insert(name.clone(), material);
     }
     Ok(out)
+}
+
+/// A concentrated mass; `inertia` is `[Ixx, Iyy, Izz]` (principal, along
+/// the frame's axes) or `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`, kg·m².
+fn point_mass(raw: &RawMass, default_name: &str) -> Result<PointMass, ModelError> {
+    let inertia = match raw.inertia.as_deref() {
+        None => Mat3::zeros(),
+        Some(&[xx, yy, zz]) => Mat3::from_diagonal(&Vec3::new(xx, yy, zz)),
+        Some(&[xx, yy, zz, xy, xz, yz]) => Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+        Some(other) => {
+            return Err(ModelError::new(
+                "inertia",
+                format!(
+                    "give 3 numbers [Ixx, Iyy, Izz] or 6 [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg·m²), \
+                     got {}",
+                    other.len()
+                ),
+            ));
+        }
+    };
+    Ok(PointMass {
+        name: raw.name.clone().unwrap_or_else(|| default_name.to_owned()),
+        mass: raw.mass,
+        position_local: Vec3::from(raw.at),
+        inertia_local: inertia,
+    })
 }
 
 fn unknown_preset(name: &str) -> String {

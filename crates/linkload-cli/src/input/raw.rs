@@ -20,6 +20,17 @@ pub struct RawModel {
     pub materials: BTreeMap<String, RawMaterial>,
     #[serde(default)]
     pub link: Vec<RawLink>,
+    pub payload: Option<RawMass>,
+}
+
+/// A concentrated mass: on a link (`masses = [...]`) or the payload.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMass {
+    pub name: Option<String>,
+    pub mass: f64,
+    pub at: [f64; 3],
+    pub inertia: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
@@ -72,6 +83,8 @@ pub struct RawLink {
     pub section: RawSection,
     pub area: Option<f64>,
     pub material: String,
+    #[serde(default)]
+    pub masses: Vec<RawMass>,
 }
 
 #[derive(Debug, Deserialize)]
