@@ -40,25 +40,33 @@ pub enum Command {
     /// only when the run succeeds.
     ///
     /// Example: linkload run examples/rrrrt.toml -o out/rrrrt --steps 72
-    Run {
-        /// The model file (TOML).
-        model: PathBuf,
-        /// Output directory (created if missing).
-        #[arg(short, long, value_name = "DIR")]
-        output: PathBuf,
-        /// Number of steps K of the cycle (K + 1 positions), instead of the file's.
-        #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
-        steps: Option<u64>,
-        /// Sections N per link (both ends included, N ≥ 2), instead of the file's.
-        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(2..))]
-        sections: Option<u64>,
-        /// Duration T of the cycle in seconds, instead of the file's.
-        #[arg(long, value_name = "T", value_parser = positive_seconds, allow_hyphen_values = true)]
-        duration: Option<f64>,
-        /// Report and figure options.
-        #[command(flatten)]
-        report: ReportArgs,
-    },
+    Run(RunArgs),
+}
+
+/// Arguments of `linkload run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// The model file (TOML).
+    pub model: PathBuf,
+    /// Output directory (created if missing).
+    #[arg(short, long, value_name = "DIR")]
+    pub output: PathBuf,
+    /// Number of steps K of the cycle (K + 1 positions), instead of the file's.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
+    pub steps: Option<u64>,
+    /// Sections N per link (both ends included, N ≥ 2), instead of the file's.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(2..))]
+    pub sections: Option<u64>,
+    /// Duration T of the cycle in seconds, instead of the file's.
+    #[arg(long, value_name = "T", value_parser = positive_seconds, allow_hyphen_values = true)]
+    pub duration: Option<f64>,
+    /// Fail (exit code 3) when the smallest safety factor against yield of
+    /// the cycle is below X. The outputs are written all the same.
+    #[arg(long, value_name = "X", value_parser = positive_factor)]
+    pub min_safety: Option<f64>,
+    /// Report and figure options.
+    #[command(flatten)]
+    pub report: ReportArgs,
 }
 
 /// Options of the report and the static figures.

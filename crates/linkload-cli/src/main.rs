@@ -16,21 +16,16 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Check { model } => check(&model),
-        Command::Run {
-            model,
-            output,
-            steps,
-            sections,
-            duration,
-            report,
-        } => run::Config::new(model, output, steps, sections, duration, report)
-            .and_then(|config| run::run(&config)),
+        Command::Run(args) => run::Config::new(args).and_then(|config| run::run(&config)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::from(EXIT_FAILURE)
+            match e.downcast_ref::<run::Verdict>() {
+                Some(verdict) => ExitCode::from(verdict.exit_code()),
+                None => ExitCode::from(EXIT_FAILURE),
+            }
         }
     }
 }

@@ -1,15 +1,15 @@
 //! `linkload run`: sample the cycle, stream the per-sample files, then write
 //! the summary, the report and the figures, all atomically.
 
-use crate::cli::{AxialPlaneArg, FigureFormat, ReportArgs, ViewArg};
-use crate::output::csv::{KinematicsWriter, LoadsWriter};
+use crate::cli::{AxialPlaneArg, FigureFormat, RunArgs, ViewArg};
+use crate::output::csv::{InternalWriter, JointsWriter, KinematicsWriter, LoadsWriter};
 use crate::output::files::OutputDir;
-use crate::report::{Recording, figure};
+use crate::report::{Recording, figure, figures};
 use crate::{load, output, report};
 
 use anyhow::Context as _;
 use linkload::scene::AxialPlane;
-use linkload::{Cycle, CycleError, run_cycle};
+use linkload::{Cycle, CycleError, LoadComponent, run_cycle};
 use std::io::{self, Write as _};
 use std::path::PathBuf;
 
@@ -21,37 +21,36 @@ pub struct Config {
     steps: Option<usize>,
     sections: Option<usize>,
     duration: Option<f64>,
+    min_safety: Option<f64>,
     report: Option<figure::Options>,
+    figure_options: figure::Options,
     open: bool,
     figures: Option<(FigureFormat, Option<usize>, ViewArg)>,
 }
 
 impl Config {
     /// Checks the arguments that clap could not check alone.
-    pub fn new(
-        model: PathBuf,
-        output: PathBuf,
-        steps: Option<u64>,
-        sections: Option<u64>,
-        duration: Option<f64>,
-        report: ReportArgs,
-    ) -> anyhow::Result<Config> {
+    pub fn new(args: RunArgs) -> anyhow::Result<Config> {
         let to_usize = |n: u64| usize::try_from(n).context("count too large for this machine");
+        let report = args.report;
         let axial_plane = match report.axial_plane {
             AxialPlaneArg::Diagonal => AxialPlane::Diagonal,
             AxialPlaneArg::V => AxialPlane::V,
             AxialPlaneArg::W => AxialPlane::W,
         };
+        let options = figure::Options {
+            diagram_scale: report.diagram_scale,
+            axial_plane,
+        };
         Ok(Config {
-            model,
-            output,
-            steps: steps.map(to_usize).transpose()?,
-            sections: sections.map(to_usize).transpose()?,
-            duration,
-            report: (!report.no_report).then_some(figure::Options {
-                diagram_scale: report.diagram_scale,
-                axial_plane,
-            }),
+            model: args.model,
+            output: args.output,
+            steps: args.steps.map(to_usize).transpose()?,
+            sections: args.sections.map(to_usize).transpose()?,
+            duration: args.duration,
+            min_safety: args.min_safety,
+            report: (!report.no_report).then_some(options),
+            figure_options: options,
             open: report.open,
             figures: report
                 .figures
@@ -59,6 +58,61 @@ impl Config {
         })
     }
 }
+
+/// A run whose results fall short of a limit the user set: the outputs are
+/// written, and the exit code says which limit failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict {
+    /// The smallest safety factor is below `--min-safety`.
+    Unsafe {
+        /// The smallest safety factor found.
+        safety: f64,
+        /// The limit asked for.
+        limit: f64,
+        /// Where: link (from 1), s (m), t (s).
+        link: usize,
+        /// Arclength, m.
+        s: f64,
+        /// Instant, s.
+        t: f64,
+    },
+}
+
+/// Exit code of a run whose safety factor is below `--min-safety`.
+pub const EXIT_UNSAFE: u8 = 3;
+
+impl Verdict {
+    /// The process exit code for this verdict.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Verdict::Unsafe { .. } => EXIT_UNSAFE,
+        }
+    }
+}
+
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Verdict::Unsafe {
+                safety,
+                limit,
+                link,
+                s,
+                t,
+            } => write!(
+                f,
+                "the design falls short: the smallest safety factor against yield is {} \
+                 (link {link}, s = {} m, t = {} s), below the required {}",
+                output::table::num(*safety, 4),
+                output::table::num(*s, 4),
+                output::table::num(*t, 4),
+                output::table::num(*limit, 4)
+            ),
+        }
+    }
+}
+
+impl std::error::Error for Verdict {}
 
 /// Runs the cycle and writes every output.
 pub fn run(config: &Config) -> anyhow::Result<()> {
@@ -95,11 +149,25 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
             .with_context(|| in_dir("loads.csv"))?,
         cycle.sections,
     )?;
+    let mut internal = InternalWriter::new(
+        outputs
+            .file("internal.csv")
+            .with_context(|| in_dir("internal.csv"))?,
+        robot,
+        cycle.sections,
+    )?;
+    let mut joints = JointsWriter::new(
+        outputs
+            .file("joints.csv")
+            .with_context(|| in_dir("joints.csv"))?,
+    )?;
     let keep = config.report.is_some() || config.figures.is_some();
     let mut recording = Recording::new(&model);
     let summary = run_cycle(&model, |sample| -> io::Result<()> {
         kinematics.write(sample)?;
         loads.write(robot, sample)?;
+        internal.write(robot, sample)?;
+        joints.write(sample)?;
         if keep {
             recording.record(sample);
         }
@@ -108,6 +176,8 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     .map_err(|e| cycle_error(e, &config.model))?;
     kinematics.finish()?.flush()?;
     loads.finish()?.flush()?;
+    internal.finish()?.flush()?;
+    joints.finish()?.flush()?;
     let mut json = outputs
         .file("summary.json")
         .with_context(|| in_dir("summary.json"))?;
@@ -128,6 +198,27 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         )?;
         html.flush()?;
     }
+    if let Some((format, step, view)) = config.figures {
+        let format = match format {
+            FigureFormat::Svg => figures::Format::Svg,
+            FigureFormat::Png => figures::Format::Png,
+        };
+        let step = step.unwrap_or_else(|| step_of_largest_load(&model, &summary));
+        for figure in figures::render(
+            &model,
+            &recording,
+            &config.figure_options,
+            format,
+            step,
+            view.name(),
+        )? {
+            let mut file = outputs
+                .file(&figure.name)
+                .with_context(|| in_dir(&figure.name))?;
+            file.write_all(&figure.bytes)?;
+            file.flush()?;
+        }
+    }
     let written = outputs
         .commit()
         .context("moving the outputs to their final names")?;
@@ -140,6 +231,7 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         &config.model.display().to_string(),
     )?;
     output::table::extremes(&mut out, &model, &summary)?;
+    output::table::strength(&mut out, &model, &summary)?;
     output::table::warnings(&mut out, &summary.warnings)?;
     writeln!(out)?;
     for f in &written {
@@ -150,7 +242,37 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     {
         open_in_browser(report, &mut out)?;
     }
+    if let Some(limit) = config.min_safety
+        && let Some((link, peak)) = summary.strength.min_safety()
+        && peak.value < limit
+    {
+        return Err(Verdict::Unsafe {
+            safety: peak.value,
+            limit,
+            link: link + 1,
+            s: peak.s,
+            t: peak.t,
+        }
+        .into());
+    }
     Ok(())
+}
+
+/// The step at which the largest distributed force of the cycle (in
+/// magnitude, over every link) occurs: the default instant of the figures.
+fn step_of_largest_load(model: &linkload::Model, summary: &linkload::CycleSummary) -> usize {
+    let mut best = (0.0, 0);
+    for i in 0..model.robot().dof() {
+        for c in [LoadComponent::Fu, LoadComponent::Fv, LoadComponent::Fw] {
+            let r = summary.envelope.range(i, c);
+            for e in [r.min, r.max] {
+                if e.value.abs() > best.0 {
+                    best = (e.value.abs(), e.step);
+                }
+            }
+        }
+    }
+    best.1
 }
 
 /// A failed cycle as the user should read it: a writer's failure, or the

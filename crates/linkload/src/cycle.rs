@@ -3,11 +3,12 @@
 
 use crate::envelope::LoadEnvelope;
 use crate::error::{ModelError, positive};
-use crate::kinematics::{Workspace, kinematics};
 use crate::internal::internal_forces;
+use crate::kinematics::{Workspace, kinematics};
 use crate::loads::distributed_loads;
 use crate::model::{Robot, Warning};
 use crate::motion::MotionLaw;
+use crate::strength::StrengthEnvelope;
 use std::fmt;
 
 /// Most steps a cycle may have (K ≤ 10⁸): more would take hours and the
@@ -213,6 +214,9 @@ pub struct Sample<'a> {
 pub struct CycleSummary {
     /// Extremes of the distributed loads.
     pub envelope: LoadEnvelope,
+    /// Extremes of the internal forces, stresses, safety factors and joint
+    /// efforts.
+    pub strength: StrengthEnvelope,
     /// The model's warnings, then the joint limits passed during the cycle.
     pub warnings: Vec<Warning>,
 }
@@ -295,6 +299,7 @@ pub fn run_cycle<E>(
     let robot = &model.robot;
     let mut ws = Workspace::new(robot);
     let mut envelope = LoadEnvelope::new(robot.dof());
+    let mut strength = StrengthEnvelope::new(robot);
     let mut limits = LimitMonitor::new(robot);
     for step in 0..model.cycle.positions() {
         let t = model.cycle.time(step);
@@ -307,6 +312,7 @@ pub fn run_cycle<E>(
             });
         }
         envelope.update(robot, &ws.loads, model.cycle.sections, step, t);
+        strength.update(&ws, step, t);
         limits.update(robot, &ws, t);
         on_sample(&Sample {
             step,
@@ -317,7 +323,11 @@ pub fn run_cycle<E>(
     }
     let mut warnings = model.warnings.clone();
     warnings.extend(limits.into_warnings(robot));
-    Ok(CycleSummary { envelope, warnings })
+    Ok(CycleSummary {
+        envelope,
+        strength,
+        warnings,
+    })
 }
 
 /// How far a joint went past one of its limits, at its worst.

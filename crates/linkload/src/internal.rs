@@ -390,10 +390,7 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
             k -= 1;
             add_mass(k, &mut sum_force, &mut sum_moment);
         }
-        let total_force_local = s_end
-            + sum_force
-            + f0 * length
-            + f1 * (length * length / 2.0);
+        let total_force_local = s_end + sum_force + f0 * length + f1 * (length * length / 2.0);
         let total_moment_local = m_end
             + u.cross(&s_end) * length
             + sum_moment
@@ -410,7 +407,10 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
             (Vec3::zeros(), Vec3::z())
         } else {
             let before = &frames[i - 1];
-            (before.origin_base, before.rotation_base.column(2).into_owned())
+            (
+                before.origin_base,
+                before.rotation_base.column(2).into_owned(),
+            )
         };
         let force_base = -carry_force;
         let moment_base = -(carry_moment + (carry_point - origin_before).cross(&carry_force));

@@ -11,6 +11,8 @@ pub mod model;
 pub mod motion;
 mod poly;
 pub mod scene;
+pub mod strength;
+pub mod stress;
 
 /// A 3-vector of f64 (positions in m, velocities, forces, …; the unit is
 /// given where it is used).

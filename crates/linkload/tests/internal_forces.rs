@@ -63,15 +63,30 @@ fn cantilever_at_rest_carries_shear_and_moment_of_its_weight() {
         // The outboard part's weight μg(L − s) acts along −v on the inboard part.
         assert_close("Qv", f.force.y, -mu * G * (length - s), ROUND_OFF * scale);
         // Its moment about the cut: (L − s)/2 · u × (−μg(L − s) v) = −μg(L − s)²/2 w.
-        assert_close("Mw", f.moment.z, -mu * G * (length - s).powi(2) / 2.0, ROUND_OFF * scale);
-        for (what, x) in [("N", f.force.x), ("Qw", f.force.z), ("T", f.moment.x), ("Mv", f.moment.y)] {
+        assert_close(
+            "Mw",
+            f.moment.z,
+            -mu * G * (length - s).powi(2) / 2.0,
+            ROUND_OFF * scale,
+        );
+        for (what, x) in [
+            ("N", f.force.x),
+            ("Qw", f.force.z),
+            ("T", f.moment.x),
+            ("Mv", f.moment.y),
+        ] {
             assert_close(what, x, 0.0, ROUND_OFF * scale);
         }
     }
     // The joint holds the weight: τ about z₀ is zero (the weight is along
     // z₀), and the reaction force is +μgL up.
     let r = &ws.internal.joints[0];
-    assert_close("reaction z", r.force_base.z, mu * G * length, ROUND_OFF * mu * G * length);
+    assert_close(
+        "reaction z",
+        r.force_base.z,
+        mu * G * length,
+        ROUND_OFF * mu * G * length,
+    );
 }
 
 #[test]
@@ -88,7 +103,12 @@ fn a_tip_mass_adds_its_weight_to_the_shear_and_its_lever_to_the_moment() {
     for s in [0.0, 0.45, length] {
         let f = internal.at(s);
         let p = tip * G;
-        assert_close("Qv", f.force.y, -(mu * G * (length - s) + p), ROUND_OFF * scale);
+        assert_close(
+            "Qv",
+            f.force.y,
+            -(mu * G * (length - s) + p),
+            ROUND_OFF * scale,
+        );
         assert_close(
             "Mw",
             f.moment.z,
@@ -112,8 +132,18 @@ fn a_mass_part_way_along_the_link_makes_a_step_in_the_shear() {
     let scale = (mu + m) * G;
     let inside = internal.at(0.3).force.y;
     let outside = internal.at(0.5).force.y;
-    assert_close("Qv inboard of the motor", inside, -(mu * G * 0.7 + m * G), ROUND_OFF * scale);
-    assert_close("Qv outboard of the motor", outside, -mu * G * 0.5, ROUND_OFF * scale);
+    assert_close(
+        "Qv inboard of the motor",
+        inside,
+        -(mu * G * 0.7 + m * G),
+        ROUND_OFF * scale,
+    );
+    assert_close(
+        "Qv outboard of the motor",
+        outside,
+        -mu * G * 0.5,
+        ROUND_OFF * scale,
+    );
     // The extremes see both sides of the step.
     let ((lo, s_lo), _) = internal.extremes(InternalComponent::Qv);
     assert_close("min Qv", lo, -(mu * G + m * G), ROUND_OFF * scale);
@@ -140,7 +170,12 @@ fn a_hanging_bar_is_in_tension_growing_to_its_root() {
     let ws = evaluate(&robot, vec![MotionLaw::fixed(0.3).expect("law")], 0.0);
     for s in [0.0, 0.2, length] {
         let f = ws.internal.links[0].at(s);
-        assert_close("N", f.force.x, mu * G * (length - s), ROUND_OFF * mu * G * length);
+        assert_close(
+            "N",
+            f.force.x,
+            mu * G * (length - s),
+            ROUND_OFF * mu * G * length,
+        );
         assert!(f.force.yz().norm() <= ROUND_OFF * mu * G && f.moment.norm() <= ROUND_OFF * mu * G);
     }
 }
@@ -162,12 +197,24 @@ fn a_bar_spinning_about_a_perpendicular_axis_is_stretched_quadratically() {
     )
     .expect("valid");
     let mu = robot.props()[0].mass_per_length;
-    let ws = evaluate(&robot, vec![MotionLaw::constant_velocity(0.0, omega).expect("law")], 0.4);
+    let ws = evaluate(
+        &robot,
+        vec![MotionLaw::constant_velocity(0.0, omega).expect("law")],
+        0.4,
+    );
     let scale = mu * omega * omega * length * length;
     for s in [0.0, 0.5, length] {
         let f = ws.internal.links[0].at(s);
-        assert_close("N", f.force.x, mu * omega * omega * (length * length - s * s) / 2.0, ROUND_OFF * scale);
-        assert!(f.force.yz().norm() <= ROUND_OFF * scale && f.moment.norm() <= ROUND_OFF * scale * length);
+        assert_close(
+            "N",
+            f.force.x,
+            mu * omega * omega * (length * length - s * s) / 2.0,
+            ROUND_OFF * scale,
+        );
+        assert!(
+            f.force.yz().norm() <= ROUND_OFF * scale
+                && f.moment.norm() <= ROUND_OFF * scale * length
+        );
     }
 }
 
@@ -190,15 +237,34 @@ fn angular_acceleration_about_the_bar_axis_twists_it() {
     .expect("valid");
     let mu = robot.props()[0].mass_per_length;
     let j_u = mu * (h * h + b * b) / 12.0;
-    let ws = evaluate(&robot, vec![MotionLaw::constant_acceleration(0.0, 0.0, epsilon).expect("law")], 0.0);
+    let ws = evaluate(
+        &robot,
+        vec![MotionLaw::constant_acceleration(0.0, 0.0, epsilon).expect("law")],
+        0.0,
+    );
     let scale = j_u * epsilon * length;
     for s in [0.0, 0.25, length] {
         let f = ws.internal.links[0].at(s);
-        assert_close("T", f.moment.x, -j_u * epsilon * (length - s), ROUND_OFF * scale);
+        assert_close(
+            "T",
+            f.moment.x,
+            -j_u * epsilon * (length - s),
+            ROUND_OFF * scale,
+        );
         // Its weight compresses it: N = −μg(L − s).
-        assert_close("N", f.force.x, -mu * G * (length - s), ROUND_OFF * mu * G * length);
+        assert_close(
+            "N",
+            f.force.x,
+            -mu * G * (length - s),
+            ROUND_OFF * mu * G * length,
+        );
     }
-    assert_close("effort", ws.internal.joints[0].effort, j_u * epsilon * length, ROUND_OFF * scale);
+    assert_close(
+        "effort",
+        ws.internal.joints[0].effort,
+        j_u * epsilon * length,
+        ROUND_OFF * scale,
+    );
 }
 
 proptest! {

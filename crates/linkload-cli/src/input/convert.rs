@@ -3,12 +3,11 @@
 
 use super::raw::{
     AngleUnit, AxisName, FORMAT_VERSION, JointKind, LawKind, RawLink, RawMass, RawMaterial,
-    RawModel,
-    RawMotion, RawSection, ShapeKind, SplineEndsName,
+    RawModel, RawMotion, RawSection, ShapeKind, SplineEndsName,
 };
 use linkload::model::PRESETS;
 use linkload::{
-    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, Mat3, MassDensity, Material, Model,
+    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, MassDensity, Mat3, Material, Model,
     ModelError, MotionLaw, PointMass, Robot, Shape, SplineEnds, VAxis, Vec3,
 };
 use std::collections::BTreeMap;

@@ -159,3 +159,137 @@ impl<W: io::Write> LoadsWriter<W> {
         self.out.into_inner().map_err(|e| e.into_error())
     }
 }
+
+/// Header of `internal.csv`.
+pub const INTERNAL_HEADER: &str =
+    "step,t,link,section,s,n,qv,qw,t_u,mv,mw,sigma,tau,sigma_eq,safety";
+/// Header of `joints.csv`.
+pub const JOINTS_HEADER: &str = "step,t,joint,fx,fy,fz,nx,ny,nz,effort";
+
+#[derive(Serialize)]
+struct InternalRow {
+    step: usize,
+    t: f64,
+    link: usize,
+    section: usize,
+    s: f64,
+    force_axes: [f64; 3],
+    moment_axes: [f64; 3],
+    sigma: f64,
+    tau: f64,
+    sigma_eq: f64,
+    safety: f64,
+}
+
+#[derive(Serialize)]
+struct JointRow {
+    step: usize,
+    t: f64,
+    joint: usize,
+    force_base: [f64; 3],
+    moment_base: [f64; 3],
+    effort: f64,
+}
+
+/// Streams `internal.csv`: internal forces and stresses, one row per sample,
+/// link and section. A safety factor without a yield strength, or without
+/// stress, is written as `inf`.
+pub struct InternalWriter<W: io::Write> {
+    out: ::csv::Writer<W>,
+    sections: usize,
+    properties: Vec<linkload::stress::SectionProperties>,
+    yields: Vec<Option<f64>>,
+}
+
+impl<W: io::Write> InternalWriter<W> {
+    /// Writes the header to `inner`; `sections` per link of `robot`.
+    pub fn new(inner: W, robot: &Robot, sections: usize) -> io::Result<Self> {
+        Ok(InternalWriter {
+            out: writer(inner, INTERNAL_HEADER)?,
+            sections,
+            properties: robot
+                .links()
+                .iter()
+                .map(|l| linkload::stress::SectionProperties::new(&l.body.shape))
+                .collect(),
+            yields: robot
+                .links()
+                .iter()
+                .map(|l| l.body.material.yield_strength)
+                .collect(),
+        })
+    }
+
+    /// Writes the rows of one sample.
+    pub fn write(&mut self, robot: &Robot, sample: &Sample<'_>) -> io::Result<()> {
+        let ws = sample.workspace;
+        for (i, (internal, props)) in ws.internal.links.iter().zip(robot.props()).enumerate() {
+            for j in 0..self.sections {
+                let s = section_s(props.length, self.sections, j);
+                let wrench = internal.at(s);
+                let stresses = linkload::strength::stresses_at(
+                    &self.properties[i],
+                    internal,
+                    s,
+                    self.yields[i],
+                );
+                let row = InternalRow {
+                    step: sample.step,
+                    t: sample.t,
+                    link: i + 1,
+                    section: j,
+                    s,
+                    force_axes: wrench.force.into(),
+                    moment_axes: wrench.moment.into(),
+                    sigma: stresses.sigma,
+                    tau: stresses.tau,
+                    sigma_eq: stresses.sigma_eq,
+                    safety: stresses.safety,
+                };
+                self.out.serialize(&row).map_err(csv_error)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Flushes and returns the inner writer.
+    pub fn finish(self) -> io::Result<W> {
+        self.out.into_inner().map_err(|e| e.into_error())
+    }
+}
+
+/// Streams `joints.csv`: the wrench link i−1 exerts on link i through joint
+/// i (base frame, moment about O_{i−1}) and the actuator effort.
+pub struct JointsWriter<W: io::Write> {
+    out: ::csv::Writer<W>,
+}
+
+impl<W: io::Write> JointsWriter<W> {
+    /// Writes the header to `inner`.
+    pub fn new(inner: W) -> io::Result<Self> {
+        Ok(JointsWriter {
+            out: writer(inner, JOINTS_HEADER)?,
+        })
+    }
+
+    /// Writes the rows of one sample.
+    pub fn write(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        for (i, r) in sample.workspace.internal.joints.iter().enumerate() {
+            let row = JointRow {
+                step: sample.step,
+                t: sample.t,
+                joint: i + 1,
+                force_base: r.force_base.into(),
+                moment_base: r.moment_base.into(),
+                effort: r.effort,
+            };
+            self.out.serialize(&row).map_err(csv_error)?;
+        }
+        Ok(())
+    }
+
+    /// Flushes and returns the inner writer.
+    pub fn finish(self) -> io::Result<W> {
+        self.out.into_inner().map_err(|e| e.into_error())
+    }
+}

@@ -1,6 +1,8 @@
 //! `summary.json`: the model overview, the cycle, the extremes of every load
 //! component of every link with where and when, and the warnings.
 
+use linkload::internal::InternalComponent;
+use linkload::strength::Peak;
 use linkload::{CycleSummary, Extreme, LoadComponent, Model, Shape, Warning};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -12,7 +14,63 @@ struct Summary<'a> {
     model: ModelOverview,
     cycle: CycleInfo,
     loads: Vec<LinkExtremes>,
+    internal: Vec<LinkStrengthOut>,
+    joints: Vec<JointOut>,
+    min_safety: Option<MinSafety>,
     warnings: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct PeakOut {
+    value: f64,
+    s: f64,
+    t: f64,
+    step: usize,
+}
+
+impl From<&Peak> for PeakOut {
+    fn from(p: &Peak) -> Self {
+        PeakOut {
+            value: p.value,
+            s: p.s,
+            t: p.t,
+            step: p.step,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct PeakRangeOut {
+    unit: &'static str,
+    min: PeakOut,
+    max: PeakOut,
+}
+
+#[derive(Serialize)]
+struct LinkStrengthOut {
+    link: usize,
+    #[serde(flatten)]
+    components: BTreeMap<&'static str, PeakRangeOut>,
+    sigma_eq_max: PeakOut,
+    /// `null` when the material has no yield strength or nothing is stressed.
+    safety_min: Option<PeakOut>,
+}
+
+#[derive(Serialize)]
+struct JointOut {
+    joint: usize,
+    unit: &'static str,
+    effort_min: PeakOut,
+    effort_max: PeakOut,
+}
+
+#[derive(Serialize)]
+struct MinSafety {
+    value: f64,
+    link: usize,
+    s: f64,
+    t: f64,
+    step: usize,
 }
 
 /// The model as the summary and `check` describe it.
@@ -201,6 +259,59 @@ pub fn write_summary(
                 .collect(),
         })
         .collect();
+    let strength = &summary.strength;
+    let internal = (0..model.robot().dof())
+        .map(|i| {
+            let ls = strength.link(i);
+            LinkStrengthOut {
+                link: i + 1,
+                components: InternalComponent::ALL
+                    .iter()
+                    .map(|&c| {
+                        let r = &ls.internal[c.index()];
+                        (
+                            c.key(),
+                            PeakRangeOut {
+                                unit: c.unit(),
+                                min: (&r.min).into(),
+                                max: (&r.max).into(),
+                            },
+                        )
+                    })
+                    .collect(),
+                sigma_eq_max: (&ls.sigma_eq).into(),
+                safety_min: ls.safety.value.is_finite().then(|| (&ls.safety).into()),
+            }
+        })
+        .collect();
+    let joints = model
+        .robot()
+        .links()
+        .iter()
+        .enumerate()
+        .map(|(i, link)| {
+            let r = strength.effort(i);
+            JointOut {
+                joint: i + 1,
+                unit: match link.joint.kind {
+                    linkload::JointType::Revolute => "N·m",
+                    linkload::JointType::Prismatic => "N",
+                },
+                effort_min: (&r.min).into(),
+                effort_max: (&r.max).into(),
+            }
+        })
+        .collect();
+    let min_safety = strength
+        .min_safety()
+        .filter(|(_, p)| p.value.is_finite())
+        .map(|(i, p)| MinSafety {
+            value: p.value,
+            link: i + 1,
+            s: p.s,
+            t: p.t,
+            step: p.step,
+        });
     let doc = Summary {
         linkload_version: env!("CARGO_PKG_VERSION"),
         model: overview(model, name),
@@ -211,6 +322,9 @@ pub fn write_summary(
             sections: cycle.sections,
         },
         loads,
+        internal,
+        joints,
+        min_safety,
         warnings: summary.warnings.iter().map(Warning::to_string).collect(),
     };
     let mut out = out;

@@ -1,5 +1,6 @@
 //! The human-readable tables printed by `check` and `run`.
 
+use linkload::internal::InternalComponent;
 use linkload::{CycleSummary, JointType, LoadComponent, Model, Shape, Vec3, Warning};
 use std::fmt::Write as _;
 use std::io;
@@ -227,6 +228,110 @@ pub fn extremes(out: &mut impl io::Write, model: &Model, summary: &CycleSummary)
         }
     }
     out.write_all(s.as_bytes())
+}
+
+/// The per-link table of internal-force extremes, stresses and safety
+/// factors, the joint efforts, and the arm's smallest safety factor,
+/// printed by `run`.
+pub fn strength(out: &mut impl io::Write, model: &Model, summary: &CycleSummary) -> io::Result<()> {
+    let robot = model.robot();
+    let env = &summary.strength;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\nInternal forces over the cycle (exact extremes along each link; N tension positive)"
+    );
+    for (i, link) in robot.links().iter().enumerate() {
+        let ls = env.link(i);
+        let scale = ls
+            .internal
+            .iter()
+            .map(|r| r.min.value.abs().max(r.max.value.abs()))
+            .fold(0.0, f64::max);
+        let _ = writeln!(s, "\nlink {} ({})", i + 1, link.name);
+        let _ = writeln!(
+            s,
+            "  {:<10}  {:>12}  {:>7}  {:>7}    {:>12}  {:>7}  {:>7}",
+            "force", "min", "s [m]", "t [s]", "max", "s [m]", "t [s]"
+        );
+        for c in InternalComponent::ALL {
+            let r = &ls.internal[c.index()];
+            let _ = writeln!(
+                s,
+                "  {:<10}  {:>12}  {:>7}  {:>7}    {:>12}  {:>7}  {:>7}",
+                format!("{} [{}]", c.symbol(), c.unit()),
+                shown_value(r.min.value, scale),
+                num(r.min.s, 4),
+                num(r.min.t, 4),
+                shown_value(r.max.value, scale),
+                num(r.max.s, 4),
+                num(r.max.t, 4)
+            );
+        }
+        let sigma = ls.sigma_eq;
+        let safety = match link.body.material.yield_strength {
+            Some(y) => format!(
+                "; safety factor {} against yield {} MPa",
+                safety_text(ls.safety.value),
+                num(y / 1e6, 4)
+            ),
+            None => "; no yield strength given, no safety factor".to_owned(),
+        };
+        let _ = writeln!(
+            s,
+            "  largest σ_eq {} MPa at s = {} m, t = {} s{safety}",
+            num(sigma.value / 1e6, 5),
+            num(sigma.s, 4),
+            num(sigma.t, 4)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nActuator efforts (torque N·m for revolute joints, force N for prismatic)"
+    );
+    let _ = writeln!(
+        s,
+        "  {:>5}  {:<9}  {:>12}  {:>7}    {:>12}  {:>7}",
+        "joint", "type", "min", "t [s]", "max", "t [s]"
+    );
+    for (i, link) in robot.links().iter().enumerate() {
+        let r = env.effort(i);
+        let _ = writeln!(
+            s,
+            "  {:>5}  {:<9}  {:>12}  {:>7}    {:>12}  {:>7}",
+            i + 1,
+            link.joint.kind.name(),
+            num(r.min.value, 6),
+            num(r.min.t, 4),
+            num(r.max.value, 6),
+            num(r.max.t, 4)
+        );
+    }
+    match env.min_safety() {
+        Some((i, p)) => {
+            let _ = writeln!(
+                s,
+                "\nSmallest safety factor of the arm: {} (link {}, s = {} m, t = {} s)",
+                safety_text(p.value),
+                i + 1,
+                num(p.s, 4),
+                num(p.t, 4)
+            );
+        }
+        None => {
+            let _ = writeln!(s, "\nNo material gives a yield strength: no safety factor.");
+        }
+    }
+    out.write_all(s.as_bytes())
+}
+
+/// A safety factor for people: `∞` when nothing is stressed.
+pub fn safety_text(x: f64) -> String {
+    if x.is_infinite() {
+        "∞".into()
+    } else {
+        num(x, 4)
+    }
 }
 
 #[cfg(test)]

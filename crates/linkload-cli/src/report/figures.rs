@@ -939,13 +939,13 @@ struct AlongFigure<'a> {
 
 impl Figure for AlongFigure<'_> {
     fn size(&self) -> (u32, u32) {
-        (1200, 780)
+        (1200, 800)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
         let robot = self.model.robot();
         let sections = self.model.cycle().sections;
-        let (w, _) = self.size();
+        let (w, h) = self.size();
         root.draw_text(
             &format!(
                 "Distributed loads along the links at t = {:.3} s (step {})",
@@ -954,24 +954,24 @@ impl Figure for AlongFigure<'_> {
             &title_style(22.0),
             (w as i32 / 2, 12),
         )?;
-        // Legend row.
-        let mut x = 40;
+        // Legend: four links a row.
         for (i, link) in robot.links().iter().enumerate() {
-            link_line(root, i, vec![(x, 56), (x + 34, 56)], 2)?;
-            let text = format!("link {} ({})", i + 1, link.name);
+            let (x, y) = (40 + 285 * (i % 4) as i32, 52 + 20 * (i / 4) as i32);
+            link_line(root, i, vec![(x, y), (x + 34, y)], 2)?;
             root.draw_text(
-                &text,
+                &short(&format!("link {} ({})", i + 1, link.name), 28),
                 &anchored(14.0, HPos::Left, VPos::Center),
-                (x + 40, 56),
+                (x + 40, y),
             )?;
-            x += 60 + 8 * text.chars().count() as i32;
         }
         root.draw_text(
-            "vertical ranges fixed over the cycle",
-            &anchored(13.0, HPos::Right, VPos::Center).color(&RGBColor(90, 90, 90)),
-            (w as i32 - 20, 56),
+            "Vertical ranges are fixed over the cycle, so that figures of different instants compare.",
+            &anchored(13.0, HPos::Right, VPos::Bottom).color(&RGBColor(90, 90, 90)),
+            (w as i32 - 20, h as i32 - 6),
         )?;
-        let (_, body) = root.split_vertically(72);
+        let rows = robot.dof().div_ceil(4) as i32;
+        let (_, body) = root.split_vertically(52 + 20 * rows);
+        let (body, _) = body.split_vertically(h as i32 - 24 - (52 + 20 * rows));
         let panels = body.split_evenly((2, 3));
         let s_max = robot.props().iter().map(|p| p.length).fold(0.0, f64::max);
         for (panel, c) in panels.iter().zip(LoadComponent::ALL) {
@@ -1162,7 +1162,10 @@ impl Figure for HeatmapFigure<'_> {
         {
             let length = props.length;
             let mut chart = ChartBuilder::on(panel)
-                .caption(format!("link {} ({})", i + 1, link.name), (FONT, 15))
+                .caption(
+                    short(&format!("link {} ({})", i + 1, link.name), 34),
+                    (FONT, 15),
+                )
                 .margin(10)
                 .x_label_area_size(40)
                 .y_label_area_size(if i == 0 { 58 } else { 40 })
