@@ -315,6 +315,37 @@ pub fn gripper_mesh(robot: &Robot, ws: &Workspace, sizes: &GlyphSizes) -> Mesh {
     mesh
 }
 
+/// Concentrated masses drawn as cubes at their centres, aligned with their
+/// link's frame: each link's masses, then the payload. The side is that of
+/// a steel cube of the same mass, at least half the link's section extent.
+pub fn mass_meshes(robot: &Robot, ws: &Workspace, sizes: &GlyphSizes) -> Mesh {
+    let mut mesh = Mesh::default();
+    for i in 0..robot.dof() {
+        let frame = &ws.frames[i];
+        let r = frame.rotation_base;
+        let (x, y, z) = (
+            r.column(0).into_owned(),
+            r.column(1).into_owned(),
+            r.column(2).into_owned(),
+        );
+        for m in robot.all_masses(i) {
+            let side = (m.mass / 7850.0).cbrt().max(0.5 * sizes.extent[i]);
+            let centre = frame.point_position(&m.position_local);
+            let outline = Outline {
+                outer: rectangle(side, side),
+                inner: None,
+            };
+            mesh.append(extrude(
+                &outline,
+                centre - x * (side / 2.0),
+                [x, y, z],
+                side,
+            ));
+        }
+    }
+    mesh
+}
+
 /// Straight connectors, as pairs of base-frame points: from the end of link
 /// i−1's centerline to joint i, and from joint i to the start of link i's
 /// centerline (rigid, massless; SPEC §5). Zero-length pieces are left out.
@@ -421,6 +452,39 @@ pub fn diagram(
         d.tips.push(base + direction * (value * scale));
     }
     d
+}
+
+/// Ordinates of arbitrary values along link `i` (from 0): at each arclength
+/// `s[k]`, from the centerline point along `direction_local` (a unit vector
+/// of frame i) by `values[k] · scale`.
+pub fn ordinates(
+    robot: &Robot,
+    ws: &Workspace,
+    i: usize,
+    s: &[f64],
+    values: &[f64],
+    direction_local: Vec3,
+    scale: f64,
+) -> Diagram {
+    let link = &robot.links()[i];
+    let props = &robot.props()[i];
+    let frame = &ws.frames[i];
+    let direction = frame.rotation_base * direction_local;
+    let base: Vec<Vec3> = s
+        .iter()
+        .map(|&x| frame.point_position(&props.centerline_point(&link.body, x)))
+        .collect();
+    let tips = base
+        .iter()
+        .zip(values)
+        .map(|(b, v)| b + direction * (v * scale))
+        .collect();
+    Diagram {
+        s: s.to_vec(),
+        values: values.to_vec(),
+        base,
+        tips,
+    }
 }
 
 #[cfg(test)]

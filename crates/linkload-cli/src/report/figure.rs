@@ -4,6 +4,7 @@
 //! module only places them.
 
 use super::{MAX_FRAMES, Recording, Snapshot, stride};
+use linkload::internal::InternalComponent;
 use linkload::scene::{self, AxialPlane, GlyphSizes, Mesh};
 use linkload::{LoadComponent, Model, Robot, Vec3, Workspace, section_s};
 use serde_json::{Value, json};
@@ -39,6 +40,12 @@ pub struct Scales {
     pub force: f64,
     /// For the moment intensities, m per (N·m/m).
     pub moment: f64,
+    /// For the internal forces N, Qv, Qw, m per N.
+    pub internal_force: f64,
+    /// For the internal moments T, Mv, Mw, m per (N·m).
+    pub internal_moment: f64,
+    /// The largest equivalent stress of the cycle, Pa (the colour scale's top).
+    pub sigma_max: f64,
 }
 
 impl Scales {
@@ -48,6 +55,38 @@ impl Scales {
             LoadComponent::Fu | LoadComponent::Fv | LoadComponent::Fw => self.force,
             _ => self.moment,
         }
+    }
+
+    /// The scale of internal component `c`.
+    pub fn internal_of(&self, c: InternalComponent) -> f64 {
+        if c.index() < 3 {
+            self.internal_force
+        } else {
+            self.internal_moment
+        }
+    }
+}
+
+/// Colours of the internal-force diagrams, alternating from link to link.
+pub const INTERNAL_COLOURS: [&str; 2] = ["#0f8b8d", "#c45a00"];
+/// Colour of the concentrated masses.
+pub const MASS_COLOUR: &str = "#6c3d91";
+
+/// Legend group of an internal-force component (`int_n`, …).
+pub fn internal_group(c: InternalComponent) -> String {
+    format!("int_{}", c.key())
+}
+
+/// Direction in frame i of the internal-force ordinates: the shear Qv and
+/// the moment Mw (which bends the link in the (u, v) plane) along v; Qw and
+/// Mv along w; N and T on the diagonals.
+pub fn internal_direction(axes: &linkload::SectionAxes, c: InternalComponent) -> Vec3 {
+    let diagonal = |sign: f64| (axes.v + axes.w * sign) / 2f64.sqrt();
+    match c {
+        InternalComponent::Qv | InternalComponent::Mw => axes.v,
+        InternalComponent::Qw | InternalComponent::Mv => axes.w,
+        InternalComponent::N => diagonal(1.0),
+        InternalComponent::T => diagonal(-1.0),
     }
 }
 
@@ -64,6 +103,26 @@ pub fn scales(robot: &Robot, recording: &Recording, factor: f64) -> Scales {
             m_max = m_max.max(loads.moment_axes.amax());
         }
     }
+    let (mut n_max, mut t_max, mut sigma_max) = (0.0f64, 0.0f64, 0.0f64);
+    let sections: Vec<_> = robot
+        .links()
+        .iter()
+        .map(|l| linkload::stress::SectionProperties::new(&l.body.shape))
+        .collect();
+    for snap in &recording.snapshots {
+        for (i, internal) in snap.internal.iter().enumerate() {
+            for c in InternalComponent::ALL {
+                let ((lo, _), (hi, _)) = internal.extremes(c);
+                let peak = lo.abs().max(hi.abs());
+                if c.index() < 3 {
+                    n_max = n_max.max(peak);
+                } else {
+                    t_max = t_max.max(peak);
+                }
+            }
+            sigma_max = sigma_max.max(linkload::strength::worst_stress(&sections[i], internal).0);
+        }
+    }
     let scale = |max: f64| {
         if max > 0.0 {
             DIAGRAM_FRACTION * reach / max * factor
@@ -74,6 +133,9 @@ pub fn scales(robot: &Robot, recording: &Recording, factor: f64) -> Scales {
     Scales {
         force: scale(f_max),
         moment: scale(m_max),
+        internal_force: scale(n_max),
+        internal_moment: scale(t_max),
+        sigma_max,
     }
 }
 
@@ -183,6 +245,7 @@ fn scene_at(
     ws.joints.clone_from(&snap.joints);
     ws.frames.clone_from(&snap.frames);
     ws.loads.clone_from(&snap.loads);
+    ws.internal.links.clone_from(&snap.internal);
     let mut traces = Vec::new();
     let n = robot.dof();
     let mesh = |m: Mesh, name: String, colour: &str, group: &str| {
@@ -211,6 +274,14 @@ fn scene_at(
         HARDWARE_COLOUR,
         "arm",
     ));
+    if (0..n).any(|i| robot.all_masses(i).next().is_some()) {
+        traces.push(mesh(
+            scene::mass_meshes(robot, &ws, &sizes),
+            "concentrated masses".into(),
+            MASS_COLOUR,
+            "arm",
+        ));
+    }
     // Connectors between centerlines and joints.
     let pieces = scene::connectors(robot, &ws);
     let (x, y, z) = xyz(pieces.iter().flat_map(|(a, b)| [Some(*a), Some(*b), None]));
@@ -311,6 +382,77 @@ fn scene_at(
             }
             traces.push(t);
         }
+    }
+    // Internal-force diagrams, hidden until asked for.
+    for c in InternalComponent::ALL {
+        for (i, link) in robot.links().iter().enumerate() {
+            let props = &robot.props()[i];
+            let s: Vec<f64> = (0..sections)
+                .map(|j| section_s(props.length, sections, j))
+                .collect();
+            let values: Vec<f64> = s
+                .iter()
+                .map(|&x| c.of(&ws.internal.links[i].at(x)))
+                .collect();
+            let direction = internal_direction(&props.axes, c);
+            let d = scene::ordinates(robot, &ws, i, &s, &values, direction, scales.internal_of(c));
+            // The outline only (axis, curve, axis): lighter than hatching.
+            let outline = std::iter::once(d.base[0])
+                .chain(d.tips.iter().copied())
+                .chain(d.base.last().copied())
+                .map(Some);
+            let (x, y, z) = xyz(outline);
+            let mut t = json!({ "x": x, "y": y, "z": z });
+            if full {
+                merge(
+                    &mut t,
+                    json!({ "type": "scatter3d", "mode": "lines",
+                             "name": format!("{} internal [{}]", c.symbol(), c.unit()),
+                             "legendgroup": internal_group(c), "showlegend": i == 0,
+                             "visible": "legendonly", "hoverinfo": "name",
+                             "line": { "color": INTERNAL_COLOURS[i % 2], "width": 3 },
+                             "meta": { "group": internal_group(c) }, "scene": "scene" }),
+                );
+            }
+            let _ = link;
+            traces.push(t);
+        }
+    }
+    // The equivalent stress along every link, as a coloured band on the
+    // centerline (visible through see-through links).
+    for (i, link) in robot.links().iter().enumerate() {
+        let props = &robot.props()[i];
+        let section = linkload::stress::SectionProperties::new(&link.body.shape);
+        let points: Vec<Vec3> = (0..sections)
+            .map(|j| {
+                let s = section_s(props.length, sections, j);
+                ws.frames[i].point_position(&props.centerline_point(&link.body, s))
+            })
+            .collect();
+        let sigma: Vec<Value> = (0..sections)
+            .map(|j| {
+                let s = section_s(props.length, sections, j);
+                let st = linkload::strength::stresses_at(&section, &ws.internal.links[i], s, None);
+                value(st.sigma_eq / 1e6)
+            })
+            .collect();
+        let (x, y, z) = xyz(points.iter().map(|p| Some(*p)));
+        let mut t = json!({ "x": x, "y": y, "z": z, "line": { "color": sigma } });
+        if full {
+            let line = json!({ "color": t["line"]["color"].clone(), "width": 14, "colorscale": "Turbo",
+                               "cmin": 0.0, "cmax": value(scales.sigma_max / 1e6),
+                               "showscale": i == 0,
+                               "colorbar": { "title": { "text": "σ_eq [MPa]" }, "x": 0.63, "len": 0.6 } });
+            merge(
+                &mut t,
+                json!({ "type": "scatter3d", "mode": "lines", "name": "σ_eq along the links [MPa]",
+                         "legendgroup": "stress", "showlegend": i == 0, "visible": "legendonly",
+                         "hovertemplate": format!("link {} ({})<br>σ_eq = %{{line.color}} MPa<extra></extra>", i + 1, page_text(&link.name)),
+                         "meta": { "group": "stress" }, "scene": "scene" }),
+            );
+            t["line"] = line;
+        }
+        traces.push(t);
     }
     // Along-link panels for the current instant, one row per component.
     for (row, c) in LoadComponent::ALL.iter().enumerate() {
@@ -470,6 +612,7 @@ pub fn animated(
     ));
 
     let (centre, half) = scene_box(model, &shown, &scales, options);
+    let link_traces: Vec<usize> = (0..model.robot().dof()).collect();
     let range = |c: f64| json!([c - half, c + half]);
     let axis = |title: &str, c: f64| {
         json!({ "title": { "text": title }, "range": range(c), "autorange": false,
@@ -517,6 +660,10 @@ pub fn animated(
                                             "transition": { "duration": 0 } }] } ] },
             { "type": "buttons", "direction": "left", "x": 0.62, "y": 1.0, "xanchor": "right", "yanchor": "bottom",
               "buttons": views },
+            { "type": "buttons", "direction": "left", "x": 0.2, "y": 1.0, "xanchor": "left", "yanchor": "bottom",
+              "buttons": [
+                { "label": "solid links", "method": "restyle", "args": [{ "opacity": 1.0 }, link_traces] },
+                { "label": "see-through links", "method": "restyle", "args": [{ "opacity": 0.3 }, link_traces] } ] },
         ],
         "annotations": [{ "text": format!(
             "ordinates: 1 m = {} N/m (forces), {} N·m/m (moments); F_u along (v+w)/√2, M_u along (v−w)/√2 unless chosen otherwise",
@@ -631,4 +778,40 @@ pub fn extremes_over_time(model: &Model, recording: &Recording, c: LoadComponent
         "xaxis": { "title": { "text": "t [s]" } },
         "yaxis": { "title": { "text": format!("{c} [{}]", c.unit()) }, "zeroline": true },
     } })
+}
+
+/// The actuator efforts over the cycle: torques (N·m, left axis) of the
+/// revolute joints and forces (N, right axis) of the prismatic ones.
+pub fn efforts(model: &Model, recording: &Recording) -> Value {
+    let times: Vec<Value> = recording.snapshots.iter().map(|s| value(s.t)).collect();
+    let mut has_prismatic = false;
+    let data: Vec<Value> = model
+        .robot()
+        .links()
+        .iter()
+        .enumerate()
+        .map(|(i, link)| {
+            let revolute = link.joint.kind == linkload::JointType::Revolute;
+            has_prismatic |= !revolute;
+            let ys: Vec<Value> = recording
+                .snapshots
+                .iter()
+                .map(|snap| value(snap.reactions[i].effort))
+                .collect();
+            json!({ "type": "scatter", "mode": "lines", "x": times, "y": ys,
+                    "name": format!("joint {} ({})", i + 1, if revolute { "N·m" } else { "N" }),
+                    "yaxis": if revolute { "y" } else { "y2" } })
+        })
+        .collect();
+    let mut layout = json!({
+        "title": { "text": "Actuator efforts over the cycle" },
+        "height": 340, "margin": { "l": 60, "r": 60, "t": 50, "b": 45 },
+        "xaxis": { "title": { "text": "t [s]" } },
+        "yaxis": { "title": { "text": "torque [N·m]" }, "zeroline": true },
+    });
+    if has_prismatic {
+        layout["yaxis2"] =
+            json!({ "title": { "text": "force [N]" }, "overlaying": "y", "side": "right" });
+    }
+    json!({ "data": data, "layout": layout })
 }

@@ -12,6 +12,7 @@ pub mod figure;
 pub mod figures;
 pub mod page;
 
+use linkload::internal::{JointReaction, LinkInternal};
 use linkload::{FrameState, JointState, LinkLoads, Model, Sample};
 
 /// Most positions the animation holds; longer cycles are thinned evenly
@@ -34,6 +35,10 @@ pub struct Snapshot {
     pub frames: Vec<FrameState>,
     /// Distributed loads of each link.
     pub loads: Vec<LinkLoads>,
+    /// Internal forces of each link.
+    pub internal: Vec<LinkInternal>,
+    /// Reaction and actuator effort of each joint.
+    pub reactions: Vec<JointReaction>,
 }
 
 /// The positions the report shows, kept while the cycle runs.
@@ -72,6 +77,8 @@ impl Recording {
                 joints: ws.joints.clone(),
                 frames: ws.frames.clone(),
                 loads: ws.loads.clone(),
+                internal: ws.internal.links.clone(),
+                reactions: ws.internal.joints.clone(),
             });
         }
     }

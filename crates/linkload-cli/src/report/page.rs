@@ -4,7 +4,8 @@
 
 use super::Recording;
 use super::figure::{self, Options, VIEWS};
-use crate::output::table::{link_scale, num, shown_value};
+use crate::output::table::{link_scale, num, safety_text, shown_value};
+use linkload::internal::InternalComponent;
 use linkload::{CycleSummary, LoadComponent, Model, Shape};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -157,6 +158,7 @@ pub fn write(
             figure::extremes_over_time(model, recording, c),
         );
     }
+    others.insert("efforts".to_owned(), figure::efforts(model, recording));
     let plotly = plotly_js();
     let used = plotly.len() + Value::Object(others.clone()).to_string().len() + PAGE_ALLOWANCE;
     let animated = figure::animated(model, recording, options, TARGET_BYTES.saturating_sub(used));
@@ -173,7 +175,12 @@ pub fn write(
         "others": others,
         "frameNames": frame_names,
         "cameras": cameras,
-        "components": LoadComponent::ALL.iter().map(|c| c.key()).collect::<Vec<_>>(),
+        "components": LoadComponent::ALL
+            .iter()
+            .map(|c| c.key().to_owned())
+            .chain(InternalComponent::ALL.iter().map(|&c| figure::internal_group(c)))
+            .chain(std::iter::once("stress".to_owned()))
+            .collect::<Vec<_>>(),
     });
 
     let cycle = model.cycle();
@@ -215,7 +222,10 @@ pub fn write(
             recording.snapshots.len()
         );
     }
-    html.push_str("<h2>Extremes over the cycle</h2>\n");
+    html.push_str("<h2>Worst case of the cycle</h2>\n");
+    strength_table(&mut html, model, summary);
+    html.push_str("<div class=\"figure\" id=\"efforts\"></div>\n");
+    html.push_str("<h2>Extremes of the distributed loads over the cycle</h2>\n");
     extremes_table(&mut html, model, summary);
     if !summary.warnings.is_empty() {
         html.push_str("<h2>Warnings</h2>\n<ul class=\"warnings\">\n");
@@ -242,6 +252,83 @@ pub fn write(
         script_json(&data)
     );
     out.write_all(html.as_bytes())
+}
+
+fn strength_table(html: &mut String, model: &Model, summary: &CycleSummary) {
+    let env = &summary.strength;
+    match env.min_safety() {
+        Some((i, p)) => {
+            let _ = writeln!(
+                html,
+                "<p><b>Smallest safety factor against yield: {}</b> — link {} ({}), s = {} m, t = {} s.</p>",
+                safety_text(p.value),
+                i + 1,
+                escape(&model.robot().links()[i].name),
+                num(p.s, 4),
+                num(p.t, 4)
+            );
+        }
+        None => html.push_str("<p>No material gives a yield strength: no safety factor.</p>\n"),
+    }
+    html.push_str(
+        "<table>\n<tr><th class=\"text\">link</th><th class=\"text\">internal force</th>\
+         <th>min</th><th>s [m]</th><th>t [s]</th><th>max</th><th>s [m]</th><th>t [s]</th></tr>\n",
+    );
+    for (i, link) in model.robot().links().iter().enumerate() {
+        let ls = env.link(i);
+        let scale = ls
+            .internal
+            .iter()
+            .map(|r| r.min.value.abs().max(r.max.value.abs()))
+            .fold(0.0, f64::max);
+        for c in InternalComponent::ALL {
+            let r = &ls.internal[c.index()];
+            let _ = writeln!(
+                html,
+                "<tr><td class=\"text\">{} ({})</td><td class=\"text\">{} [{}]</td>\
+                 <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                i + 1,
+                escape(&link.name),
+                c.symbol(),
+                c.unit(),
+                shown_value(r.min.value, scale),
+                num(r.min.s, 4),
+                num(r.min.t, 4),
+                shown_value(r.max.value, scale),
+                num(r.max.s, 4),
+                num(r.max.t, 4)
+            );
+        }
+        let _ = writeln!(
+            html,
+            "<tr><td class=\"text\">{} ({})</td><td class=\"text\">largest σ_eq [MPa]; smallest safety</td>\
+             <td colspan=\"3\"></td><td>{}; {}</td><td>{}</td><td>{}</td></tr>",
+            i + 1,
+            escape(&link.name),
+            num(ls.sigma_eq.value / 1e6, 5),
+            safety_text(ls.safety.value),
+            num(ls.sigma_eq.s, 4),
+            num(ls.sigma_eq.t, 4)
+        );
+    }
+    html.push_str("</table>\n<table>\n<tr><th>joint</th><th class=\"text\">effort</th><th>min</th><th>t [s]</th><th>max</th><th>t [s]</th></tr>\n");
+    for (i, link) in model.robot().links().iter().enumerate() {
+        let r = env.effort(i);
+        let unit = match link.joint.kind {
+            linkload::JointType::Revolute => "torque [N·m]",
+            linkload::JointType::Prismatic => "force [N]",
+        };
+        let _ = writeln!(
+            html,
+            "<tr><td>{}</td><td class=\"text\">{unit}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            i + 1,
+            num(r.min.value, 6),
+            num(r.min.t, 4),
+            num(r.max.value, 6),
+            num(r.max.t, 4)
+        );
+    }
+    html.push_str("</table>\n");
 }
 
 fn extremes_table(html: &mut String, model: &Model, summary: &CycleSummary) {
