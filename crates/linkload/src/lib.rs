@@ -1,6 +1,7 @@
 #![doc = include_str!("../../../README.md")]
 
 pub mod cycle;
+pub mod deflection;
 pub mod dynamics;
 pub mod envelope;
 mod error;

@@ -311,6 +311,7 @@ pub struct Robot {
     warnings: Vec<Warning>,
     masses: Vec<Vec<PointMass>>,
     payload: Option<PointMass>,
+    joint_stiffness: Vec<Option<f64>>,
 }
 
 /// Relative difference past which an area override draws a warning.
@@ -363,6 +364,7 @@ impl Robot {
             });
         }
         let masses = vec![Vec::new(); links.len()];
+        let joint_stiffness = vec![None; links.len()];
         Ok(Robot {
             gravity,
             links,
@@ -370,7 +372,41 @@ impl Robot {
             warnings,
             masses,
             payload: None,
+            joint_stiffness,
         })
+    }
+
+    /// The same robot with a compliant joint `joint` (numbered from 1):
+    /// `stiffness` in N·m/rad for a revolute joint, N/m for a prismatic one.
+    /// Joints are rigid unless given one.
+    ///
+    /// # Errors
+    /// `link[i].joint_stiffness` for a non-positive or non-finite stiffness,
+    /// `link[i]` for a joint that does not exist.
+    pub fn with_joint_stiffness(
+        mut self,
+        joint: usize,
+        stiffness: f64,
+    ) -> Result<Robot, ModelError> {
+        if joint == 0 || joint > self.dof() {
+            return Err(ModelError::new(
+                format!("link[{joint}]"),
+                format!("the robot has joints 1 to {}", self.dof()),
+            ));
+        }
+        let unit = match self.links[joint - 1].joint.kind {
+            JointType::Revolute => "N·m/rad",
+            JointType::Prismatic => "N/m",
+        };
+        positive("joint_stiffness", stiffness, unit)
+            .map_err(|e| e.within(&format!("link[{joint}]")))?;
+        self.joint_stiffness[joint - 1] = Some(stiffness);
+        Ok(self)
+    }
+
+    /// The stiffness of joint `i` (index from 0), if it is compliant.
+    pub fn joint_stiffness(&self, i: usize) -> Option<f64> {
+        self.joint_stiffness[i]
     }
 
     /// The same robot with a concentrated mass on link `link` (numbered from
