@@ -64,6 +64,11 @@ pub struct RunArgs {
     /// the cycle is below X. The outputs are written all the same.
     #[arg(long, value_name = "X", value_parser = positive_factor)]
     pub min_safety: Option<f64>,
+    /// Fail (exit code 4) when the gripper's position error exceeds D over
+    /// the cycle: a length in metres, or with a unit (`0.5mm`, `2e-4m`).
+    /// The outputs are written all the same.
+    #[arg(long, value_name = "D", value_parser = length)]
+    pub max_deflection: Option<f64>,
     /// Report and figure options.
     #[command(flatten)]
     pub report: ReportArgs,
@@ -141,6 +146,29 @@ impl ViewArg {
             ViewArg::Top => "top",
             ViewArg::Iso => "iso",
         }
+    }
+}
+
+/// A positive length: metres, or with an `mm`/`m` suffix.
+pub fn length(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    let (number, factor) = if let Some(n) = t.strip_suffix("mm") {
+        (n, 1e-3)
+    } else if let Some(n) = t.strip_suffix('m') {
+        (n, 1.0)
+    } else {
+        (t, 1.0)
+    };
+    let x: f64 = number
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a length (give metres, or a number with mm or m)"))?;
+    if x.is_finite() && x > 0.0 {
+        Ok(x * factor)
+    } else {
+        Err(format!(
+            "the length must be positive and finite, got {text}"
+        ))
     }
 }
 

@@ -2,7 +2,9 @@
 //! the summary, the report and the figures, all atomically.
 
 use crate::cli::{AxialPlaneArg, FigureFormat, RunArgs, ViewArg};
-use crate::output::csv::{InternalWriter, JointsWriter, KinematicsWriter, LoadsWriter};
+use crate::output::csv::{
+    DeflectionWriter, InternalWriter, JointsWriter, KinematicsWriter, LoadsWriter,
+};
 use crate::output::files::OutputDir;
 use crate::report::{Recording, figure, figures};
 use crate::{load, output, report};
@@ -22,6 +24,7 @@ pub struct Config {
     sections: Option<usize>,
     duration: Option<f64>,
     min_safety: Option<f64>,
+    max_deflection: Option<f64>,
     report: Option<figure::Options>,
     figure_options: figure::Options,
     open: bool,
@@ -49,6 +52,7 @@ impl Config {
             sections: args.sections.map(to_usize).transpose()?,
             duration: args.duration,
             min_safety: args.min_safety,
+            max_deflection: args.max_deflection,
             report: (!report.no_report).then_some(options),
             figure_options: options,
             open: report.open,
@@ -63,6 +67,15 @@ impl Config {
 /// written, and the exit code says which limit failed.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Verdict {
+    /// The gripper's position error exceeds `--max-deflection`.
+    TooFlexible {
+        /// The largest error, m.
+        error: f64,
+        /// The limit, m.
+        limit: f64,
+        /// Instant of the largest error, s.
+        t: f64,
+    },
     /// The smallest safety factor is below `--min-safety`.
     Unsafe {
         /// The smallest safety factor found.
@@ -80,12 +93,15 @@ pub enum Verdict {
 
 /// Exit code of a run whose safety factor is below `--min-safety`.
 pub const EXIT_UNSAFE: u8 = 3;
+/// Exit code of a run whose gripper error exceeds `--max-deflection`.
+pub const EXIT_TOO_FLEXIBLE: u8 = 4;
 
 impl Verdict {
     /// The process exit code for this verdict.
     pub fn exit_code(&self) -> u8 {
         match self {
             Verdict::Unsafe { .. } => EXIT_UNSAFE,
+            Verdict::TooFlexible { .. } => EXIT_TOO_FLEXIBLE,
         }
     }
 }
@@ -93,6 +109,14 @@ impl Verdict {
 impl std::fmt::Display for Verdict {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            Verdict::TooFlexible { error, limit, t } => write!(
+                f,
+                "the design falls short: the gripper's position error reaches {} mm at t = {} s, \
+                 more than the allowed {} mm",
+                output::table::num(error * 1e3, 4),
+                output::table::num(*t, 4),
+                output::table::num(limit * 1e3, 4)
+            ),
             Verdict::Unsafe {
                 safety,
                 limit,
@@ -161,6 +185,17 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
             .file("joints.csv")
             .with_context(|| in_dir("joints.csv"))?,
     )?;
+    let mut deflection = match linkload::deflection::stiffnesses(robot) {
+        Ok(_) => Some(DeflectionWriter::new(
+            outputs
+                .file("deflection.csv")
+                .with_context(|| in_dir("deflection.csv"))?,
+            outputs
+                .file("gripper.csv")
+                .with_context(|| in_dir("gripper.csv"))?,
+        )?),
+        Err(_) => None,
+    };
     let keep = config.report.is_some() || config.figures.is_some();
     let mut recording = Recording::new(&model);
     let summary = run_cycle(&model, |sample| -> io::Result<()> {
@@ -168,6 +203,9 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         loads.write(robot, sample)?;
         internal.write(robot, sample)?;
         joints.write(sample)?;
+        if let (Some(writer), Some(d)) = (deflection.as_mut(), sample.deflection) {
+            writer.write(sample, d)?;
+        }
         if keep {
             recording.record(sample);
         }
@@ -178,6 +216,11 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     loads.finish()?.flush()?;
     internal.finish()?.flush()?;
     joints.finish()?.flush()?;
+    if let Some(writer) = deflection {
+        let (mut a, mut b) = writer.finish()?;
+        a.flush()?;
+        b.flush()?;
+    }
     let mut json = outputs
         .file("summary.json")
         .with_context(|| in_dir("summary.json"))?;
@@ -241,6 +284,16 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         && let Some(report) = written.iter().find(|f| f.ends_with("report.html"))
     {
         open_in_browser(report, &mut out)?;
+    }
+    if let (Some(limit), Ok(g)) = (config.max_deflection, &summary.gripper)
+        && g.position.0 > limit
+    {
+        return Err(Verdict::TooFlexible {
+            error: g.position.0,
+            limit,
+            t: g.position.2,
+        }
+        .into());
     }
     if let Some(limit) = config.min_safety
         && let Some((link, peak)) = summary.strength.min_safety()

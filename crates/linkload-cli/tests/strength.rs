@@ -468,6 +468,43 @@ fn without_a_yield_strength_there_is_no_safety_factor_and_min_safety_cannot_fail
     let out = run(&model, &tmp2.out(), &["--min-safety", "1e12"], 3);
     assert!(text(&out.stderr).contains("the design falls short"));
     assert!(!read_summary(&tmp2.path().join("out"))["min_safety"].is_null());
+
+    // Mixed: link 1 without a yield strength, link 2 of S235. The arm's
+    // minimum, and so --min-safety, sees link 2 only.
+    let model = tmp.path().join("mixed.toml");
+    fs::write(
+        &model,
+        bar_model(
+            "[materials.plain]\ndensity = 7850.0\n",
+            r#"
+[[link]]
+joint = "revolute"
+d = 0.0
+a = 0.3
+alpha = 0.0
+motion = { law = "fixed", q = 0.0 }
+centerline = { start = [-0.3, 0.0, 0.0], end = [0.0, 0.0, 0.0] }
+section = { shape = "rectangle", h = 0.05, b = 0.03 }
+material = "steel_s235"
+"#,
+        ),
+    )
+    .expect("write model");
+    let tmp3 = TempDir::new("mixed");
+    let out = run(&model, &tmp3.out(), &["--min-safety", "1e12"], 3);
+    assert!(
+        text(&out.stderr).contains("(link 2, s = "),
+        "{}",
+        text(&out.stderr)
+    );
+    let summary = read_summary(&tmp3.path().join("out"));
+    assert!(summary["internal"][0]["safety_min"].is_null());
+    assert_eq!(summary["min_safety"]["link"], 2);
+    // Link 1 carries link 2 and is the more stressed, yet it is not checked.
+    assert!(
+        number(&summary["internal"][0]["sigma_eq_max"]["value"])
+            > number(&summary["internal"][1]["sigma_eq_max"]["value"])
+    );
 }
 
 /// A motor and a payload given in the model file load the bar where the
@@ -534,4 +571,78 @@ fn masses_from_the_model_file_load_the_sections_inboard_of_them() {
             r[EFFORT]
         );
     }
+}
+
+/// A bar crossing its joint's axis, from x₁ = −0.6 m to +0.5 m, spun up
+/// from rest at ε = 2 rad/s² without gravity: the tangential load −μεx
+/// changes sign along it, so the bending moment peaks inside the link, at
+/// x = −0.5 m (s = 0.1 m), where the shear vanishes, and not at a section.
+/// The summary's extremes are exact there; the three sampled sections miss
+/// the peak by about 3 %.
+#[test]
+fn exact_extremes_lie_between_the_sampled_sections() {
+    let tmp = TempDir::new("interior");
+    let model = tmp.path().join("interior.toml");
+    fs::write(
+        &model,
+        r#"linkload = 1
+gravity = [0.0, 0.0, 0.0]
+[cycle]
+duration = 1.0
+steps = 1
+sections = 3
+
+[[link]]
+joint = "revolute"
+d = 0.0
+a = 0.0
+alpha = 0.0
+motion = { law = "constant_acceleration", q0 = 0.0, acc = 2.0 }
+centerline = { start = [-0.6, 0.0, 0.0], end = [0.5, 0.0, 0.0] }
+section = { shape = "rectangle", h = 0.02, b = 0.03 }
+material = "steel_s235"
+"#,
+    )
+    .expect("write model");
+    run(&model, &tmp.out(), &[], 0);
+    let dir = tmp.path().join("out");
+    let summary = read_summary(&dir);
+    let mu = number(&summary["model"]["links"][0]["mass_per_length"]);
+    let (epsilon, x0, x1, h): (f64, f64, f64, f64) = (2.0, -0.6, 0.5, 0.02);
+    // Mw at the cut x: the outboard tangential loads' moment plus the slice
+    // rotary inertia's, −J_w ε (x1 − x) with J_w = μ h²/12 (v = y, w = z).
+    let mw = |x: f64| {
+        -mu * epsilon * ((x1.powi(3) - x.powi(3)) / 3.0 - x * (x1 * x1 - x * x) / 2.0)
+            - mu * h * h / 12.0 * epsilon * (x1 - x)
+    };
+    let dense = (0..=200_000)
+        .map(|k| {
+            let x = x0 + (x1 - x0) * k as f64 / 200_000.0;
+            (mw(x), x - x0)
+        })
+        .fold((f64::INFINITY, 0.0), |a, b| if b.0 < a.0 { b } else { a });
+    let min = &summary["internal"][0]["mw"]["min"];
+    let (value, s) = (number(&min["value"]), number(&min["s"]));
+    assert!(
+        (value - dense.0).abs() <= 1e-9 * dense.0.abs(),
+        "exact min Mw {value} vs the closed form's {}",
+        dense.0
+    );
+    assert!((s - dense.1).abs() <= 1e-4, "at s = {s}, not {}", dense.1);
+    assert!(
+        (s - 0.1).abs() < 1e-3,
+        "the peak is near x = −0.5 m: s = {s}"
+    );
+
+    let (_, rows) = read_csv(&dir.join("internal.csv"));
+    let sampled_mw = rows.iter().map(|r| r[MW]).fold(f64::INFINITY, f64::min);
+    assert!(value < 1.02 * sampled_mw, "{value} vs sampled {sampled_mw}");
+    let sampled_safety = rows.iter().map(|r| r[SAFETY]).fold(f64::INFINITY, f64::min);
+    let safety = number(&summary["min_safety"]["value"]);
+    assert!(
+        safety < 0.98 * sampled_safety,
+        "exact {safety} vs sampled {sampled_safety}"
+    );
+    let at = number(&summary["min_safety"]["s"]);
+    assert!((at - 0.1).abs() < 1e-2, "worst σ_eq at s = {at}");
 }

@@ -1,6 +1,7 @@
 //! The working cycle: a robot with a motion law per joint, sampled at
 //! `t_k = k·T/K`, and the driver that evaluates every sample.
 
+use crate::deflection::{ArmDeflection, arm_deflection, stiffnesses};
 use crate::envelope::LoadEnvelope;
 use crate::error::{ModelError, positive};
 use crate::internal::internal_forces;
@@ -205,8 +206,20 @@ pub struct Sample<'a> {
     pub step: usize,
     /// Instant t_k, s.
     pub t: f64,
-    /// Joint states, frames and loads at t_k.
+    /// Joint states, frames, loads and internal forces at t_k.
     pub workspace: &'a Workspace,
+    /// Link deflections and the gripper error, when every link's material
+    /// gives E and G.
+    pub deflection: Option<&'a ArmDeflection>,
+}
+
+/// The largest gripper errors of the cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GripperEnvelope {
+    /// Largest position error |Δp| of the gripper point O_n, m, and its step and instant.
+    pub position: (f64, usize, f64),
+    /// Largest orientation error |Δθ|, rad, and its step and instant.
+    pub orientation: (f64, usize, f64),
 }
 
 /// What a whole cycle leaves besides its per-sample data.
@@ -217,6 +230,9 @@ pub struct CycleSummary {
     /// Extremes of the internal forces, stresses, safety factors and joint
     /// efforts.
     pub strength: StrengthEnvelope,
+    /// The gripper's largest errors, or the first link (from 1) whose
+    /// material lacks E or G, which makes deflections unknown.
+    pub gripper: Result<GripperEnvelope, usize>,
     /// The model's warnings, then the joint limits passed during the cycle.
     pub warnings: Vec<Warning>,
 }
@@ -300,6 +316,12 @@ pub fn run_cycle<E>(
     let mut ws = Workspace::new(robot);
     let mut envelope = LoadEnvelope::new(robot.dof());
     let mut strength = StrengthEnvelope::new(robot);
+    let stiffness = stiffnesses(robot);
+    let mut deflection = ArmDeflection::default();
+    let mut gripper = GripperEnvelope {
+        position: (f64::NEG_INFINITY, 0, 0.0),
+        orientation: (f64::NEG_INFINITY, 0, 0.0),
+    };
     let mut limits = LimitMonitor::new(robot);
     for step in 0..model.cycle.positions() {
         let t = model.cycle.time(step);
@@ -314,10 +336,22 @@ pub fn run_cycle<E>(
         envelope.update(robot, &ws.loads, model.cycle.sections, step, t);
         strength.update(&ws, step, t);
         limits.update(robot, &ws, t);
+        if let Ok(stiffness) = &stiffness {
+            arm_deflection(robot, &ws, stiffness, &mut deflection);
+            let p = deflection.gripper_displacement.norm();
+            let r = deflection.gripper_rotation.norm();
+            if p > gripper.position.0 {
+                gripper.position = (p, step, t);
+            }
+            if r > gripper.orientation.0 {
+                gripper.orientation = (r, step, t);
+            }
+        }
         on_sample(&Sample {
             step,
             t,
             workspace: &ws,
+            deflection: stiffness.is_ok().then_some(&deflection),
         })
         .map_err(CycleError::Sample)?;
     }
@@ -326,6 +360,7 @@ pub fn run_cycle<E>(
     Ok(CycleSummary {
         envelope,
         strength,
+        gripper: stiffness.map(|_| gripper),
         warnings,
     })
 }

@@ -21,7 +21,7 @@ pub type Vec3 = nalgebra::Vector3<f64>;
 /// A 3×3 matrix of f64 (rotations, inertia tensors).
 pub type Mat3 = nalgebra::Matrix3<f64>;
 
-pub use cycle::{Cycle, CycleError, CycleSummary, Model, Sample, run_cycle};
+pub use cycle::{Cycle, CycleError, CycleSummary, GripperEnvelope, Model, Sample, run_cycle};
 pub use envelope::{Extreme, LoadComponent, LoadEnvelope, Range};
 pub use error::ModelError;
 pub use kinematics::{FrameState, Workspace, forward_kinematics, kinematics};

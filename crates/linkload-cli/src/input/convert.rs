@@ -44,6 +44,9 @@ pub fn to_model(raw: RawModel, base_dir: &Path) -> Result<Model, ModelError> {
     let gravity = Vec3::from(raw.gravity.unwrap_or(DEFAULT_GRAVITY));
     let mut robot = Robot::new(gravity, links)?;
     for (k, link) in raw.link.iter().enumerate() {
+        if let Some(stiffness) = link.joint_stiffness {
+            robot = robot.with_joint_stiffness(k + 1, stiffness)?;
+        }
         for (j, m) in link.masses.iter().enumerate() {
             let prefix = format!("link[{}].masses[{}]", k + 1, j + 1);
             let mass = point_mass(m, &format!("mass {} of link {}", j + 1, k + 1))

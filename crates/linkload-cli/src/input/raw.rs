@@ -85,6 +85,7 @@ pub struct RawLink {
     pub material: String,
     #[serde(default)]
     pub masses: Vec<RawMass>,
+    pub joint_stiffness: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

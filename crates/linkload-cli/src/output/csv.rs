@@ -293,3 +293,87 @@ impl<W: io::Write> JointsWriter<W> {
         self.out.into_inner().map_err(|e| e.into_error())
     }
 }
+
+/// Header of `deflection.csv`.
+pub const DEFLECTION_HEADER: &str = "step,t,link,du,dv,dw,ru,rv,rw,dx,dy,dz,rx,ry,rz,joint_dq";
+/// Header of `gripper.csv`.
+pub const GRIPPER_HEADER: &str = "step,t,ex,ey,ez,error,rx,ry,rz,rotation_error";
+
+#[derive(Serialize)]
+struct DeflectionRow {
+    step: usize,
+    t: f64,
+    link: usize,
+    tip_displacement_axes: [f64; 3],
+    tip_rotation_axes: [f64; 3],
+    tip_displacement_base: [f64; 3],
+    tip_rotation_base: [f64; 3],
+    joint_dq: f64,
+}
+
+#[derive(Serialize)]
+struct GripperRow {
+    step: usize,
+    t: f64,
+    displacement: [f64; 3],
+    error: f64,
+    rotation: [f64; 3],
+    rotation_error: f64,
+}
+
+/// Streams `deflection.csv` (per sample and link: tip displacement (m) and
+/// rotation (rad) relative to the link's root, in section axes and in the
+/// base frame; the joint's own deflection) and `gripper.csv` (per sample:
+/// the gripper's position error (m) and orientation error (rad), base frame).
+pub struct DeflectionWriter<W: io::Write> {
+    links: ::csv::Writer<W>,
+    gripper: ::csv::Writer<W>,
+}
+
+impl<W: io::Write> DeflectionWriter<W> {
+    /// Writes the headers.
+    pub fn new(links: W, gripper: W) -> io::Result<Self> {
+        Ok(DeflectionWriter {
+            links: writer(links, DEFLECTION_HEADER)?,
+            gripper: writer(gripper, GRIPPER_HEADER)?,
+        })
+    }
+
+    /// Writes the rows of one sample.
+    pub fn write(
+        &mut self,
+        sample: &Sample<'_>,
+        d: &linkload::deflection::ArmDeflection,
+    ) -> io::Result<()> {
+        for i in 0..d.tips.len() {
+            let row = DeflectionRow {
+                step: sample.step,
+                t: sample.t,
+                link: i + 1,
+                tip_displacement_axes: d.tips[i].displacement.into(),
+                tip_rotation_axes: d.tips[i].rotation.into(),
+                tip_displacement_base: d.tip_displacement_base[i].into(),
+                tip_rotation_base: d.tip_rotation_base[i].into(),
+                joint_dq: d.joint_deflection[i],
+            };
+            self.links.serialize(&row).map_err(csv_error)?;
+        }
+        let row = GripperRow {
+            step: sample.step,
+            t: sample.t,
+            displacement: d.gripper_displacement.into(),
+            error: d.gripper_displacement.norm(),
+            rotation: d.gripper_rotation.into(),
+            rotation_error: d.gripper_rotation.norm(),
+        };
+        self.gripper.serialize(&row).map_err(csv_error)
+    }
+
+    /// Flushes both and returns the inner writers.
+    pub fn finish(self) -> io::Result<(W, W)> {
+        Ok((
+            self.links.into_inner().map_err(|e| e.into_error())?,
+            self.gripper.into_inner().map_err(|e| e.into_error())?,
+        ))
+    }
+}

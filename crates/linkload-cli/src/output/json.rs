@@ -17,7 +17,23 @@ struct Summary<'a> {
     internal: Vec<LinkStrengthOut>,
     joints: Vec<JointOut>,
     min_safety: Option<MinSafety>,
+    /// `null` when a material lacks E or G.
+    gripper: Option<GripperOut>,
     warnings: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct GripperOut {
+    position_error_max: InstantValue,
+    orientation_error_max: InstantValue,
+}
+
+#[derive(Serialize)]
+struct InstantValue {
+    value: f64,
+    unit: &'static str,
+    t: f64,
+    step: usize,
 }
 
 #[derive(Serialize)]
@@ -325,6 +341,20 @@ pub fn write_summary(
         internal,
         joints,
         min_safety,
+        gripper: summary.gripper.as_ref().ok().map(|g| GripperOut {
+            position_error_max: InstantValue {
+                value: g.position.0,
+                unit: "m",
+                t: g.position.2,
+                step: g.position.1,
+            },
+            orientation_error_max: InstantValue {
+                value: g.orientation.0,
+                unit: "rad",
+                t: g.orientation.2,
+                step: g.orientation.1,
+            },
+        }),
         warnings: summary.warnings.iter().map(Warning::to_string).collect(),
     };
     let mut out = out;

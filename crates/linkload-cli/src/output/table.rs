@@ -307,6 +307,30 @@ pub fn strength(out: &mut impl io::Write, model: &Model, summary: &CycleSummary)
             num(r.max.t, 4)
         );
     }
+    match &summary.gripper {
+        Ok(g) => {
+            let _ = writeln!(
+                s,
+                "\nGripper error from the links' deflections{}: largest position error {} mm at t = {} s; \
+                 largest orientation error {} mrad at t = {} s",
+                if (0..robot.dof()).any(|i| robot.joint_stiffness(i).is_some()) {
+                    " and the joints' compliance"
+                } else {
+                    ""
+                },
+                num(g.position.0 * 1e3, 5),
+                num(g.position.2, 4),
+                num(g.orientation.0 * 1e3, 5),
+                num(g.orientation.2, 4)
+            );
+        }
+        Err(link) => {
+            let _ = writeln!(
+                s,
+                "\nNo deflections: the material of link {link} gives no Young's or shear modulus."
+            );
+        }
+    }
     match env.min_safety() {
         Some((i, p)) => {
             let _ = writeln!(
