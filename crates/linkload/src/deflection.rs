@@ -104,10 +104,7 @@ pub fn section_deflection(
             int_m += piece.moment[k] * m[k];
             int_xm += piece.moment[k] * m[k + 1];
         }
-        let mut int_n = 0.0;
-        for k in 0..3 {
-            int_n += piece.force[k].x * m[k];
-        }
+        let int_n: f64 = piece.force.iter().zip(&m).map(|(f, mk)| f.x * mk).sum();
         let kappa = int_m.component_mul(&curvature_per_moment);
         theta += kappa;
         lever += (int_m * s - int_xm).component_mul(&curvature_per_moment);
@@ -163,7 +160,7 @@ pub fn arm_deflection(
     let gripper = ws.frames[n - 1].origin_base;
     let mut displacement = Vec3::zeros();
     let mut rotation = Vec3::zeros();
-    for i in 0..n {
+    for (i, stiffness) in stiffness.iter().enumerate().take(n) {
         let link = &robot.links()[i];
         let props = &robot.props()[i];
         let frame = &ws.frames[i];
@@ -183,7 +180,7 @@ pub fn arm_deflection(
             JointType::Prismatic => displacement += axis * dq,
         }
         // Link i bends as a cantilever from its centerline start.
-        let tip = section_deflection(&ws.internal.links[i], &stiffness[i], props.length);
+        let tip = section_deflection(&ws.internal.links[i], stiffness, props.length);
         let a = &props.axes;
         let to_base = |x: &Vec3| frame.rotation_base * (a.u * x.x + a.v * x.y + a.w * x.z);
         let d = to_base(&tip.displacement);
