@@ -41,6 +41,33 @@ pub enum Command {
     ///
     /// Example: linkload run examples/rrrrt.toml -o out/rrrrt --steps 72
     Run(RunArgs),
+    /// Find the largest payload and the fastest cycle the design survives.
+    ///
+    /// Keeps the smallest safety factor against yield ≥ X (--min-safety)
+    /// and/or the gripper's position error ≤ D (--max-deflection) over the
+    /// whole cycle, and answers (1) the largest payload mass at the gripper
+    /// and (2) the largest speed-up k of the cycle (t → t/k), each with the
+    /// link, section, quantity and instant that govern it. docs/capacity.md
+    /// explains the method.
+    ///
+    /// Example: linkload limits examples/rrrrt.toml --min-safety 2 --max-deflection 5mm
+    Limits(LimitsArgs),
+}
+
+/// Arguments of `linkload limits`.
+#[derive(Debug, clap::Args)]
+pub struct LimitsArgs {
+    /// The model file (TOML).
+    pub model: PathBuf,
+    /// Smallest safety factor against yield to keep.
+    #[arg(long, value_name = "X", value_parser = positive_factor)]
+    pub min_safety: Option<f64>,
+    /// Largest gripper position error to keep: metres, or with a unit (`5mm`).
+    #[arg(long, value_name = "D", value_parser = length)]
+    pub max_deflection: Option<f64>,
+    /// Number of steps K of the cycle, instead of the file's.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
+    pub steps: Option<u64>,
 }
 
 /// Arguments of `linkload run`.

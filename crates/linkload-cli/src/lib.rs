@@ -5,6 +5,7 @@
 
 pub mod cli;
 pub mod input;
+pub mod limits;
 pub mod output;
 pub mod report;
 pub mod run;

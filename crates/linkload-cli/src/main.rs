@@ -17,6 +17,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { model } => check(&model),
         Command::Run(args) => run::Config::new(args).and_then(|config| run::run(&config)),
+        Command::Limits(args) => linkload_cli::limits::limits(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

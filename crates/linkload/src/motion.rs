@@ -59,6 +59,8 @@ pub enum SplineEnds {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionLaw {
     law: Law,
+    /// Time scaling: the law runs `speed` times as fast as given.
+    speed: f64,
 }
 
 /// The laws with their precomputed data.
@@ -268,7 +270,20 @@ fn later(t0: f64, t1: f64) -> Result<(), ModelError> {
 
 impl MotionLaw {
     fn new(law: Law) -> Self {
-        Self { law }
+        Self { law, speed: 1.0 }
+    }
+
+    /// The same law run `k` times as fast: q_k(t) = q(k t), so q̇ scales by k
+    /// and q̈ by k² (a cycle of duration T becomes one of T/k).
+    ///
+    /// # Errors
+    /// `speed` for a factor that is not positive and finite.
+    pub fn time_scaled(&self, k: f64) -> Result<MotionLaw, ModelError> {
+        let k = crate::error::positive("speed", k, "")?;
+        Ok(MotionLaw {
+            law: self.law.clone(),
+            speed: self.speed * k,
+        })
     }
 
     /// The coordinate stays at `q` (rad or m).
@@ -433,6 +448,19 @@ impl MotionLaw {
     /// of its one-sided limits. A non-finite `t` gives an unspecified
     /// (possibly NaN) state; this never panics.
     pub fn eval(&self, t: f64) -> JointState {
+        if self.speed == 1.0 {
+            return self.eval_unscaled(t);
+        }
+        let k = self.speed;
+        let s = self.eval_unscaled(k * t);
+        JointState {
+            q: s.q,
+            qd: s.qd * k,
+            qdd: s.qdd * k * k,
+        }
+    }
+
+    fn eval_unscaled(&self, t: f64) -> JointState {
         match &self.law {
             Law::Fixed { q } => JointState::rest(*q),
             Law::ConstantVelocity { q0, v } => JointState {
@@ -498,6 +526,13 @@ impl MotionLaw {
     /// deceleration, end; a single t0 if q1 = q0), the knots of a spline.
     /// Empty for smooth laws.
     pub fn breakpoints(&self) -> Vec<f64> {
+        let k = self.speed;
+        let mut out = self.breakpoints_unscaled();
+        out.iter_mut().for_each(|t| *t /= k);
+        out
+    }
+
+    fn breakpoints_unscaled(&self) -> Vec<f64> {
         match &self.law {
             Law::Fixed { .. }
             | Law::ConstantVelocity { .. }
@@ -521,7 +556,7 @@ impl MotionLaw {
     /// for laws that move only for a while (cubic, quintic, trapezoidal,
     /// spline); `None` for laws that move, or rest, for all time.
     pub fn moving_span(&self) -> Option<(f64, f64)> {
-        match &self.law {
+        let span = match &self.law {
             Law::Fixed { .. }
             | Law::ConstantVelocity { .. }
             | Law::ConstantAcceleration { .. }
@@ -529,7 +564,8 @@ impl MotionLaw {
             Law::Blend { t0, t1, .. } => Some((*t0, *t1)),
             Law::Trapezoidal(trap) => Some((trap.t0, trap.t0 + trap.duration)),
             Law::Spline(spline) => Some((spline.times[0], spline.times[spline.times.len() - 1])),
-        }
+        };
+        span.map(|(a, b)| (a / self.speed, b / self.speed))
     }
 
     /// Name of the law as in the model file: `fixed`, `constant_velocity`,
@@ -552,6 +588,26 @@ impl MotionLaw {
             Law::Harmonic { .. } => "harmonic",
             Law::Spline(_) => "spline",
         }
+    }
+}
+
+#[cfg(test)]
+mod time_scaling_tests {
+    use super::*;
+
+    #[test]
+    fn a_time_scaled_law_runs_faster_with_scaled_derivatives() {
+        let law = MotionLaw::quintic(0.2, 1.4, 0.1, 0.9).expect("valid");
+        let k = 2.5;
+        let fast = law.time_scaled(k).expect("positive");
+        for t in [0.0, 0.1, 0.2, 0.3, 0.5] {
+            let (a, b) = (law.eval(k * t), fast.eval(t));
+            assert_eq!(b.q, a.q);
+            assert!((b.qd - k * a.qd).abs() <= 1e-15 * (1.0 + a.qd.abs()) * k);
+            assert!((b.qdd - k * k * a.qdd).abs() <= 1e-15 * (1.0 + a.qdd.abs()) * k * k);
+        }
+        assert_eq!(fast.moving_span(), Some((0.1 / k, 0.9 / k)));
+        assert!(law.time_scaled(0.0).is_err() && law.time_scaled(f64::NAN).is_err());
     }
 }
 
