@@ -114,6 +114,10 @@ pub struct ReportArgs {
     /// ordinate of the cycle is 15 % of the arm's reach).
     #[arg(long, value_name = "F", default_value_t = 1.0, value_parser = positive_factor)]
     pub diagram_scale: f64,
+    /// Factor on the elastic displacements in the report's deflected shape
+    /// (default: the cycle's largest one drawn as 10 % of the reach).
+    #[arg(long, value_name = "F", value_parser = positive_factor)]
+    pub exaggeration: Option<f64>,
     /// Plane of the F_u and M_u diagrams, which have no transverse direction:
     /// `diagonal` (clear of F_v and F_w), `v` or `w`.
     #[arg(long, value_name = "PLANE", default_value = "diagonal")]

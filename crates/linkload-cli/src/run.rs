@@ -43,6 +43,7 @@ impl Config {
         };
         let options = figure::Options {
             diagram_scale: report.diagram_scale,
+            exaggeration: report.exaggeration,
             axial_plane,
         };
         Ok(Config {

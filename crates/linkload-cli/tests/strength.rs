@@ -173,11 +173,18 @@ fn internal_and_joint_files_have_the_spec_headers_and_one_row_per_sample() {
 /// each link's rigid body, bar plus concentrated masses plus payload),
 /// evaluated at the same q, q̇, q̈. The UR5 example carries drive housings
 /// and a payload, so the masses from the model file are exercised; rrrrt
-/// and rttt exercise prismatic joints.
+/// and rttt exercise prismatic joints; `tests/data/good/masses.toml` has
+/// masses before, along and beyond a link, full inertia tensors and a
+/// payload on a prismatic link.
 #[test]
 fn written_efforts_equal_the_rigid_body_inverse_dynamics() {
-    for name in ["ur5.toml", "rrrrt.toml", "rttt.toml"] {
-        let path = example(name);
+    for name in [
+        "examples/ur5.toml",
+        "examples/rrrrt.toml",
+        "examples/rttt.toml",
+        "tests/data/good/masses.toml",
+    ] {
+        let path = workspace_root().join(name);
         let tmp = TempDir::new("rnea");
         run(&path, &tmp.out(), &[], 0);
         let (_, rows) = read_csv(&tmp.path().join("out/joints.csv"));
@@ -186,7 +193,7 @@ fn written_efforts_equal_the_rigid_body_inverse_dynamics() {
         let model = &loaded.model;
         let robot: &Robot = model.robot();
         let n = robot.dof();
-        if name == "ur5.toml" {
+        if name == "examples/ur5.toml" {
             assert!(
                 (0..5).all(|i| robot.point_masses(i).len() == 1) && robot.payload().is_some(),
                 "the UR5 example carries its drives and a payload"
@@ -253,7 +260,7 @@ fn written_efforts_equal_the_rigid_body_inverse_dynamics() {
                 masses_matter = masses_matter.max((tau[j] - tau_bars[j]).abs() / scale[j]);
             }
         }
-        if name == "ur5.toml" {
+        if name == "examples/ur5.toml" {
             // The bars alone would give other efforts: the comparison above
             // really did see the masses.
             assert!(masses_matter > 0.1, "{name}: {masses_matter}");

@@ -195,3 +195,50 @@ pub fn arm_deflection(
     out.gripper_displacement = displacement;
     out.gripper_rotation = rotation;
 }
+
+/// The elastic displacement (base frame, m) of the centerline points of link
+/// `i` (from 0) at arclengths `s`, from every joint and link up to it: the
+/// rigid motion its root gets from the deflections inboard, plus its own
+/// bending, stretch and twist. With `out` of the same length as `s`.
+pub fn centerline_displacements(
+    robot: &Robot,
+    ws: &Workspace,
+    stiffness: &[SectionStiffness],
+    i: usize,
+    s: &[f64],
+    out: &mut [Vec3],
+) {
+    let link = &robot.links()[i];
+    let props = &robot.props()[i];
+    let frame = &ws.frames[i];
+    let points = s
+        .iter()
+        .map(|&x| frame.point_position(&props.centerline_point(&link.body, x)));
+    for (slot, (p, &x)) in out.iter_mut().zip(points.zip(s)) {
+        let mut d = Vec3::zeros();
+        for j in 0..=i {
+            let (joint_point, axis) = crate::scene::joint_location(robot, ws, j);
+            if let Some(k) = robot.joint_stiffness(j) {
+                let dq = -ws.internal.joints[j].effort / k;
+                match robot.links()[j].joint.kind {
+                    JointType::Revolute => d += (axis * dq).cross(&(p - joint_point)),
+                    JointType::Prismatic => d += axis * dq,
+                }
+            }
+            if j < i {
+                let pj = &robot.props()[j];
+                let fj = &ws.frames[j];
+                let tip = section_deflection(&ws.internal.links[j], &stiffness[j], pj.length);
+                let a = &pj.axes;
+                let to_base = |v: &Vec3| fj.rotation_base * (a.u * v.x + a.v * v.y + a.w * v.z);
+                let end = fj.point_position(&robot.links()[j].body.end);
+                d += to_base(&tip.displacement) + to_base(&tip.rotation).cross(&(p - end));
+            }
+        }
+        let own = section_deflection(&ws.internal.links[i], &stiffness[i], x);
+        let a = &props.axes;
+        d += frame.rotation_base
+            * (a.u * own.displacement.x + a.v * own.displacement.y + a.w * own.displacement.z);
+        *slot = d;
+    }
+}

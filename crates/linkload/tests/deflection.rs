@@ -243,3 +243,37 @@ fn a_compliant_joint_adds_its_rotation_to_the_gripper() {
         -(l * tau / k_joint) - bending,
     );
 }
+
+#[test]
+fn the_deflected_centerline_ends_where_the_gripper_error_says() {
+    let (l1, l2) = (0.6, 0.4);
+    let robot = Robot::new(
+        Vec3::new(0.0, -G, -G),
+        vec![horizontal(l1, -l1, 0.0), horizontal(l2, -l2, 0.0)],
+    )
+    .expect("valid")
+    .with_joint_stiffness(2, 5.0e3)
+    .expect("stiffness");
+    let motion = vec![
+        MotionLaw::constant_velocity(0.2, 0.5).expect("law"),
+        MotionLaw::fixed(0.4).expect("law"),
+    ];
+    let ws = evaluate(&robot, motion);
+    let k = stiffnesses(&robot).expect("stiff");
+    let mut arm = ArmDeflection::default();
+    arm_deflection(&robot, &ws, &k, &mut arm);
+    let mut d = [Vec3::zeros(); 2];
+    linkload::deflection::centerline_displacements(&robot, &ws, &k, 1, &[0.0, l2], &mut d);
+    // Link 2's centerline ends at O_2, the gripper point.
+    let tol = ROUND_OFF * arm.gripper_displacement.norm();
+    assert!(
+        (d[1] - arm.gripper_displacement).norm() <= tol,
+        "{:?} vs {:?}",
+        d[1],
+        arm.gripper_displacement
+    );
+    // Its start sits on joint 2 at link 1's tip: it moves with that tip only
+    // (rotations about it, of the tip and of the compliant joint, leave it).
+    assert!(arm.joint_deflection[1] != 0.0);
+    assert!((d[0] - arm.tip_displacement_base[0]).norm() <= tol);
+}

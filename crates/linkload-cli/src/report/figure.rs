@@ -29,12 +29,15 @@ pub const DIAGRAM_FRACTION: f64 = 0.15;
 pub struct Options {
     /// Factor on the automatic diagram scale.
     pub diagram_scale: f64,
+    /// Factor on the elastic displacements in the deflected shape; `None`
+    /// for the automatic one.
+    pub exaggeration: Option<f64>,
     /// Plane of the F_u and M_u diagrams.
     pub axial_plane: AxialPlane,
 }
 
 /// Ordinate scales, m of ordinate per unit of load.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Scales {
     /// For the force intensities, m per (N/m).
     pub force: f64,
@@ -46,6 +49,10 @@ pub struct Scales {
     pub internal_moment: f64,
     /// The largest equivalent stress of the cycle, Pa (the colour scale's top).
     pub sigma_max: f64,
+    /// Factor on the elastic displacements in the drawing of the deflected shape.
+    pub exaggeration: f64,
+    /// The links' section stiffnesses, when every material gives E and G.
+    pub stiffness: Option<Vec<linkload::deflection::SectionStiffness>>,
 }
 
 impl Scales {
@@ -66,6 +73,12 @@ impl Scales {
         }
     }
 }
+
+/// Colour of the deflected shape.
+pub const DEFLECTION_COLOUR: &str = "#d62728";
+/// Fraction of the reach that the largest elastic displacement of the cycle
+/// is drawn as, unless `--exaggeration` gives the factor.
+pub const DEFLECTION_FRACTION: f64 = 0.1;
 
 /// Colours of the internal-force diagrams, alternating from link to link.
 pub const INTERNAL_COLOURS: [&str; 2] = ["#0f8b8d", "#c45a00"];
@@ -92,7 +105,12 @@ pub fn internal_direction(axes: &linkload::SectionAxes, c: InternalComponent) ->
 
 /// Scales such that the largest ordinate over the recorded cycle is
 /// [`DIAGRAM_FRACTION`] of the reach, times `factor`.
-pub fn scales(robot: &Robot, recording: &Recording, factor: f64) -> Scales {
+pub fn scales(
+    robot: &Robot,
+    recording: &Recording,
+    factor: f64,
+    exaggeration: Option<f64>,
+) -> Scales {
     let reach = GlyphSizes::new(robot).reach;
     let (mut f_max, mut m_max) = (0.0f64, 0.0f64);
     for snap in &recording.snapshots {
@@ -130,12 +148,37 @@ pub fn scales(robot: &Robot, recording: &Recording, factor: f64) -> Scales {
             0.0
         }
     };
+    // The deflected shape: the largest displacement of the cycle drawn as
+    // DEFLECTION_FRACTION of the reach, unless a factor is given.
+    let stiffness = linkload::deflection::stiffnesses(robot).ok();
+    let mut d_max = 0.0f64;
+    if let Some(k) = &stiffness {
+        let mut ws = Workspace::new(robot);
+        let mut arm = linkload::deflection::ArmDeflection::default();
+        for snap in &recording.snapshots {
+            ws.frames.clone_from(&snap.frames);
+            ws.internal.links.clone_from(&snap.internal);
+            ws.internal.joints.clone_from(&snap.reactions);
+            linkload::deflection::arm_deflection(robot, &ws, k, &mut arm);
+            d_max = d_max.max(arm.gripper_displacement.norm());
+            for d in &arm.tip_displacement_base {
+                d_max = d_max.max(d.norm());
+            }
+        }
+    }
+    let exaggeration = match exaggeration {
+        Some(x) => x,
+        None if d_max > 0.0 => DEFLECTION_FRACTION * reach / d_max,
+        None => 1.0,
+    };
     Scales {
         force: scale(f_max),
         moment: scale(m_max),
         internal_force: scale(n_max),
         internal_moment: scale(t_max),
         sigma_max,
+        exaggeration,
+        stiffness,
     }
 }
 
@@ -454,6 +497,37 @@ fn scene_at(
         }
         traces.push(t);
     }
+    // The deflected shape over the rigid one, exaggerated.
+    if let Some(stiffness) = &scales.stiffness {
+        for i in 0..n {
+            let props = &robot.props()[i];
+            let link = &robot.links()[i];
+            let s: Vec<f64> = (0..sections)
+                .map(|j| section_s(props.length, sections, j))
+                .collect();
+            let mut d = vec![Vec3::zeros(); sections];
+            linkload::deflection::centerline_displacements(robot, &ws, stiffness, i, &s, &mut d);
+            let points = s.iter().zip(&d).map(|(&x, dx)| {
+                Some(
+                    ws.frames[i].point_position(&props.centerline_point(&link.body, x))
+                        + dx * scales.exaggeration,
+                )
+            });
+            let (x, y, z) = xyz(points);
+            let mut t = json!({ "x": x, "y": y, "z": z });
+            if full {
+                merge(
+                    &mut t,
+                    json!({ "type": "scatter3d", "mode": "lines",
+                             "name": format!("deflected shape (× {})", value(scales.exaggeration)),
+                             "legendgroup": "deflection", "showlegend": i == 0, "visible": true,
+                             "line": { "color": DEFLECTION_COLOUR, "width": 5, "dash": "dash" },
+                             "hoverinfo": "name", "meta": { "group": "deflection" }, "scene": "scene" }),
+                );
+            }
+            traces.push(t);
+        }
+    }
     // Along-link panels for the current instant, one row per component.
     for (row, c) in LoadComponent::ALL.iter().enumerate() {
         for (i, props) in robot.props().iter().enumerate() {
@@ -575,7 +649,12 @@ pub fn animated(
     options: &Options,
     frame_bytes: usize,
 ) -> Value {
-    let scales = scales(model.robot(), recording, options.diagram_scale);
+    let scales = scales(
+        model.robot(),
+        recording,
+        options.diagram_scale,
+        options.exaggeration,
+    );
     let one_frame = serde_json::to_string(
         &scene_at(model, &recording.snapshots[0], &scales, options, false).traces,
     )
@@ -814,4 +893,33 @@ pub fn efforts(model: &Model, recording: &Recording) -> Value {
             json!({ "title": { "text": "force [N]" }, "overlaying": "y", "side": "right" });
     }
     json!({ "data": data, "layout": layout })
+}
+
+/// The gripper's position error (mm) and orientation error (mrad) over the
+/// cycle, or `None` when a material lacks E or G.
+pub fn gripper_error(model: &Model, recording: &Recording) -> Option<Value> {
+    let robot = model.robot();
+    let stiffness = linkload::deflection::stiffnesses(robot).ok()?;
+    let mut ws = Workspace::new(robot);
+    let mut arm = linkload::deflection::ArmDeflection::default();
+    let (mut p, mut r) = (Vec::new(), Vec::new());
+    for snap in &recording.snapshots {
+        ws.frames.clone_from(&snap.frames);
+        ws.internal.links.clone_from(&snap.internal);
+        ws.internal.joints.clone_from(&snap.reactions);
+        linkload::deflection::arm_deflection(robot, &ws, &stiffness, &mut arm);
+        p.push(value(arm.gripper_displacement.norm() * 1e3));
+        r.push(value(arm.gripper_rotation.norm() * 1e3));
+    }
+    let times: Vec<Value> = recording.snapshots.iter().map(|s| value(s.t)).collect();
+    Some(json!({ "data": [
+        { "type": "scatter", "mode": "lines", "x": times, "y": p, "name": "position error [mm]" },
+        { "type": "scatter", "mode": "lines", "x": times, "y": r, "name": "orientation error [mrad]", "yaxis": "y2" },
+    ], "layout": {
+        "title": { "text": "The gripper's error from the deflections, over the cycle" },
+        "height": 320, "margin": { "l": 60, "r": 60, "t": 50, "b": 45 },
+        "xaxis": { "title": { "text": "t [s]" } },
+        "yaxis": { "title": { "text": "|Δp| [mm]" }, "rangemode": "tozero" },
+        "yaxis2": { "title": { "text": "|Δθ| [mrad]" }, "overlaying": "y", "side": "right", "rangemode": "tozero" },
+    } }))
 }

@@ -64,7 +64,12 @@ pub fn render(
     register_fonts()?;
     let camera = Camera::new(view)?;
     let snap = nearest(recording, step)?;
-    let scales = figure::scales(model.robot(), recording, options.diagram_scale);
+    let scales = figure::scales(
+        model.robot(),
+        recording,
+        options.diagram_scale,
+        options.exaggeration,
+    );
     let ext = format.extension();
     let mut out = Vec::new();
     let arm = ArmFigure {
@@ -1340,6 +1345,7 @@ mod tests {
     fn options() -> Options {
         Options {
             diagram_scale: 1.0,
+            exaggeration: None,
             axial_plane: AxialPlane::Diagonal,
         }
     }

@@ -159,6 +159,10 @@ pub fn write(
         );
     }
     others.insert("efforts".to_owned(), figure::efforts(model, recording));
+    let gripper = figure::gripper_error(model, recording);
+    if let Some(g) = &gripper {
+        others.insert("gripper".to_owned(), g.clone());
+    }
     let plotly = plotly_js();
     let used = plotly.len() + Value::Object(others.clone()).to_string().len() + PAGE_ALLOWANCE;
     let animated = figure::animated(model, recording, options, TARGET_BYTES.saturating_sub(used));
@@ -225,6 +229,9 @@ pub fn write(
     html.push_str("<h2>Worst case of the cycle</h2>\n");
     strength_table(&mut html, model, summary);
     html.push_str("<div class=\"figure\" id=\"efforts\"></div>\n");
+    if gripper.is_some() {
+        html.push_str("<div class=\"figure\" id=\"gripper\"></div>\n");
+    }
     html.push_str("<h2>Extremes of the distributed loads over the cycle</h2>\n");
     extremes_table(&mut html, model, summary);
     if !summary.warnings.is_empty() {
