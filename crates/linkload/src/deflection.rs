@@ -216,7 +216,7 @@ pub fn centerline_displacements(
         .map(|&x| frame.point_position(&props.centerline_point(&link.body, x)));
     for (slot, (p, &x)) in out.iter_mut().zip(points.zip(s)) {
         let mut d = Vec3::zeros();
-        for j in 0..=i {
+        for (j, stiffness_j) in stiffness.iter().enumerate().take(i + 1) {
             let (joint_point, axis) = crate::scene::joint_location(robot, ws, j);
             if let Some(k) = robot.joint_stiffness(j) {
                 let dq = -ws.internal.joints[j].effort / k;
@@ -228,7 +228,7 @@ pub fn centerline_displacements(
             if j < i {
                 let pj = &robot.props()[j];
                 let fj = &ws.frames[j];
-                let tip = section_deflection(&ws.internal.links[j], &stiffness[j], pj.length);
+                let tip = section_deflection(&ws.internal.links[j], stiffness_j, pj.length);
                 let a = &pj.axes;
                 let to_base = |v: &Vec3| fj.rotation_base * (a.u * v.x + a.v * v.y + a.w * v.z);
                 let end = fj.point_position(&robot.links()[j].body.end);
