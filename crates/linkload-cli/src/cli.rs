@@ -33,11 +33,15 @@ pub enum Command {
     },
     /// Sample the working cycle and write the results.
     ///
-    /// Prints the extremes of F_u, F_v, F_w, M_u, M_v, M_w on every link with
-    /// where (s) and when (t) they occur, and writes summary.json,
-    /// kinematics.csv, loads.csv and the interactive report.html into the
+    /// Prints the extremes of the distributed loads F_u, F_v, F_w, M_u, M_v,
+    /// M_w and of the internal forces N, Qv, Qw, T, Mv, Mw on every link with
+    /// where (s) and when (t) they occur, the largest stresses and smallest
+    /// safety factors, the actuator efforts and the gripper's error. Writes
+    /// summary.json, kinematics.csv, loads.csv, internal.csv, joints.csv,
+    /// deflection.csv, gripper.csv and the interactive report.html into the
     /// output directory (docs/outputs.md describes every file). Files appear
-    /// only when the run succeeds.
+    /// only when the run succeeds. Exit codes: 0 ok, 1 bad input or output,
+    /// 2 bad arguments, 3 below --min-safety, 4 above --max-deflection.
     ///
     /// Example: linkload run examples/rrrrt.toml -o out/rrrrt --steps 72
     Run(RunArgs),
@@ -60,7 +64,7 @@ pub struct LimitsArgs {
     /// The model file (TOML).
     pub model: PathBuf,
     /// Smallest safety factor against yield to keep.
-    #[arg(long, value_name = "X", value_parser = positive_factor)]
+    #[arg(long, value_name = "X", value_parser = positive_number)]
     pub min_safety: Option<f64>,
     /// Largest gripper position error to keep: metres, or with a unit (`5mm`).
     #[arg(long, value_name = "D", value_parser = length)]
@@ -89,7 +93,7 @@ pub struct RunArgs {
     pub duration: Option<f64>,
     /// Fail (exit code 3) when the smallest safety factor against yield of
     /// the cycle is below X. The outputs are written all the same.
-    #[arg(long, value_name = "X", value_parser = positive_factor)]
+    #[arg(long, value_name = "X", value_parser = positive_number)]
     pub min_safety: Option<f64>,
     /// Fail (exit code 4) when the gripper's position error exceeds D over
     /// the cycle: a length in metres, or with a unit (`0.5mm`, `2e-4m`).
@@ -200,6 +204,15 @@ pub fn length(text: &str) -> Result<f64, String> {
         Err(format!(
             "the length must be positive and finite, got {text}"
         ))
+    }
+}
+
+fn positive_number(s: &str) -> Result<f64, String> {
+    let x: f64 = s.parse().map_err(|_| format!("`{s}` is not a number"))?;
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("must be positive and finite, got {s}"))
     }
 }
 

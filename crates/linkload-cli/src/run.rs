@@ -149,6 +149,26 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         sections: config.sections.unwrap_or(file_cycle.sections),
     };
     let model = loaded.model.with_cycle(cycle)?;
+    if config.min_safety.is_some()
+        && model
+            .robot()
+            .links()
+            .iter()
+            .all(|l| l.body.material.yield_strength.is_none())
+    {
+        anyhow::bail!(
+            "--min-safety needs a yield strength, and no link's material gives one \
+             (add `yield_strength` or use a preset)"
+        );
+    }
+    if config.max_deflection.is_some()
+        && let Err(link) = linkload::deflection::stiffnesses(model.robot())
+    {
+        anyhow::bail!(
+            "--max-deflection needs the deflections, and the material of link {link} gives no \
+             Young's or shear modulus"
+        );
+    }
     if let Some((_, Some(step), _)) = config.figures
         && step > cycle.steps
     {
@@ -286,30 +306,40 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     {
         open_in_browser(report, &mut out)?;
     }
-    if let (Some(limit), Ok(g)) = (config.max_deflection, &summary.gripper)
-        && g.position.0 > limit
-    {
-        return Err(Verdict::TooFlexible {
-            error: g.position.0,
-            limit,
-            t: g.position.2,
-        }
-        .into());
-    }
+    // Both limits are judged; the first that fails sets the exit code, and
+    // every failure is named.
+    let mut verdicts = Vec::new();
     if let Some(limit) = config.min_safety
         && let Some((link, peak)) = summary.strength.min_safety()
         && peak.value < limit
     {
-        return Err(Verdict::Unsafe {
+        verdicts.push(Verdict::Unsafe {
             safety: peak.value,
             limit,
             link: link + 1,
             s: peak.s,
             t: peak.t,
-        }
-        .into());
+        });
     }
-    Ok(())
+    if let (Some(limit), Ok(g)) = (config.max_deflection, &summary.gripper)
+        && g.position.0 > limit
+    {
+        verdicts.push(Verdict::TooFlexible {
+            error: g.position.0,
+            limit,
+            t: g.position.2,
+        });
+    }
+    let mut verdicts = verdicts.into_iter();
+    match verdicts.next() {
+        None => Ok(()),
+        Some(first) => {
+            for other in verdicts {
+                eprintln!("error: {other}");
+            }
+            Err(first.into())
+        }
+    }
 }
 
 /// The step at which the largest distributed force of the cycle (in

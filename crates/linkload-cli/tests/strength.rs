@@ -429,7 +429,7 @@ material = "plain"
 }
 
 #[test]
-fn without_a_yield_strength_there_is_no_safety_factor_and_min_safety_cannot_fail() {
+fn without_a_yield_strength_there_is_no_safety_factor_and_min_safety_is_refused() {
     let tmp = TempDir::new("no-yield");
     let model = tmp.path().join("plain.toml");
     fs::write(
@@ -437,9 +437,17 @@ fn without_a_yield_strength_there_is_no_safety_factor_and_min_safety_cannot_fail
         bar_model("[materials.plain]\ndensity = 7850.0\n", ""),
     )
     .expect("write model");
-    // The code's choice: with no yield strength anywhere there is nothing to
-    // compare with, so --min-safety passes (exit 0) and the run says why.
-    let out = run(&model, &tmp.out(), &["--min-safety", "1000"], 0);
+    // With no yield strength anywhere --min-safety has nothing to compare
+    // with: it is refused (exit 1) before anything is written.
+    let refused = run(&model, &tmp.out(), &["--min-safety", "1000"], 1);
+    assert!(
+        text(&refused.stderr).contains("--min-safety needs a yield strength"),
+        "{}",
+        text(&refused.stderr)
+    );
+    assert!(!tmp.path().join("out").exists());
+    // Without the limit the run says why there is no safety factor.
+    let out = run(&model, &tmp.out(), &[], 0);
     let stdout = text(&out.stdout);
     assert!(
         stdout.contains("no yield strength given, no safety factor"),

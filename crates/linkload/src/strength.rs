@@ -76,6 +76,7 @@ pub struct StrengthEnvelope {
     efforts: Vec<PeakRange>,
     sections: Vec<SectionProperties>,
     yields: Vec<Option<f64>>,
+    sampled: usize,
 }
 
 /// Uniform samples per piece scanned for the largest equivalent stress
@@ -83,8 +84,9 @@ pub struct StrengthEnvelope {
 const STRESS_SCAN: usize = 16;
 
 impl StrengthEnvelope {
-    /// An envelope for `robot` that has seen no sample yet.
-    pub fn new(robot: &Robot) -> StrengthEnvelope {
+    /// An envelope for `robot`, with `sections` sampled sections per link,
+    /// that has seen no sample yet.
+    pub fn new(robot: &Robot, sections: usize) -> StrengthEnvelope {
         let empty = PeakRange::empty();
         let none = |value| Peak {
             value,
@@ -112,6 +114,7 @@ impl StrengthEnvelope {
                 .iter()
                 .map(|l| l.body.material.yield_strength)
                 .collect(),
+            sampled: sections,
         }
     }
 
@@ -135,7 +138,7 @@ impl StrengthEnvelope {
                     step,
                 });
             }
-            let (sigma_eq, s) = worst_stress(&self.sections[i], internal);
+            let (sigma_eq, s) = worst_stress(&self.sections[i], internal, self.sampled);
             if sigma_eq > link.sigma_eq.value {
                 link.sigma_eq = Peak {
                     value: sigma_eq,
@@ -219,15 +222,27 @@ pub fn stresses_at(
 /// The largest equivalent stress along a link (Pa) and where (m).
 ///
 /// σ_eq(s) combines absolute values and a square root of the internal
-/// forces, so it is not a polynomial: each piece is scanned at its ends, at
-/// the critical points of every internal force and at [`STRESS_SCAN`]
-/// uniform points, and the best candidate is refined by golden-section
-/// search on its neighbourhood.
+/// forces, so it is not a polynomial: the `sections` sampled sections are
+/// candidates, and each piece is scanned at its ends, at the critical points
+/// of every internal force and at [`STRESS_SCAN`] uniform points; the best
+/// candidate of each piece is refined by golden-section search on its
+/// neighbourhood.
 pub fn worst_stress(
     section: &SectionProperties,
     internal: &crate::internal::LinkInternal,
+    sections: usize,
 ) -> (f64, f64) {
     let mut best = (f64::NEG_INFINITY, 0.0);
+    // The sampled sections themselves, as the per-section outputs evaluate
+    // them: the worst found is never below theirs.
+    let length = internal.pieces.last().map_or(0.0, |p| p.s1);
+    for j in 0..sections.max(2) {
+        let s = crate::loads::section_s(length, sections.max(2), j);
+        let v = crate::stress::stresses(section, &internal.at(s).into(), f64::INFINITY).sigma_eq;
+        if v > best.0 {
+            best = (v, s);
+        }
+    }
     for piece in &internal.pieces {
         let f =
             |s: f64| crate::stress::stresses(section, &piece.at(s).into(), f64::INFINITY).sigma_eq;

@@ -128,6 +128,32 @@ pub fn overview(out: &mut impl io::Write, model: &Model, name: &str, file: &str)
         "  total mass of the links: {} kg",
         num(robot.total_mass(), 6)
     );
+    let masses: Vec<String> = (0..robot.dof())
+        .flat_map(|i| {
+            robot.all_masses(i).map(move |m| {
+                format!(
+                    "  {:>2}  {:<24}  {:>9} kg  at {} m in frame {}",
+                    i + 1,
+                    m.name,
+                    num(m.mass, 6),
+                    vector(&m.position_local),
+                    i + 1
+                )
+            })
+        })
+        .collect();
+    if !masses.is_empty() {
+        let _ = writeln!(s, "\nConcentrated masses (the payload on the last link)");
+        for line in masses {
+            let _ = writeln!(s, "{line}");
+        }
+        let _ = writeln!(
+            s,
+            "  total concentrated mass: {} kg; arm total {} kg",
+            num(robot.concentrated_mass(), 6),
+            num(robot.total_mass() + robot.concentrated_mass(), 6)
+        );
+    }
     let _ = writeln!(
         s,
         "\nSection axes in frame i (u along the centerline, v and w principal)"
