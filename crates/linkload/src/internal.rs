@@ -236,10 +236,16 @@ impl InternalBuffers {
         for i in 0..n {
             let body = &robot.links()[i].body;
             let u = robot.props()[i].axes.u;
+            let length = robot.props()[i].length;
             let mut sorted: Vec<(f64, usize)> = robot
                 .all_masses(i)
                 .enumerate()
-                .map(|(k, m)| ((m.position_local - body.start).dot(&u), k))
+                .map(|(k, m)| {
+                    (
+                        snap_to_ends((m.position_local - body.start).dot(&u), length),
+                        k,
+                    )
+                })
                 .collect();
             sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
             links.push(LinkInternal {
@@ -254,6 +260,19 @@ impl InternalBuffers {
             order,
             mass_loads,
         }
+    }
+}
+
+/// A mass's arclength, with round-off at the centerline's ends removed: a
+/// mass placed at an end (within 1e-9 of the length) is at that end.
+fn snap_to_ends(s_m: f64, length: f64) -> f64 {
+    let tol = 1e-9 * length;
+    if (s_m - length).abs() <= tol {
+        length
+    } else if s_m.abs() <= tol {
+        0.0
+    } else {
+        s_m
     }
 }
 
@@ -277,6 +296,9 @@ fn mass_load(
 /// reaction of every joint, from the frames and distributed loads in `ws`
 /// (run the kinematics and [`crate::loads::distributed_loads`] first).
 /// Allocates nothing.
+///
+/// # Panics
+/// If `ws` was built for a robot with fewer joints or concentrated masses.
 pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
     let Workspace {
         frames,
@@ -309,6 +331,11 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
         let omega = frame.to_local(&frame.omega_base);
         let epsilon = frame.to_local(&frame.epsilon_base);
         let g_local = frame.to_local(&gravity);
+        assert_eq!(
+            buffers.mass_loads[i].len(),
+            robot.all_masses(i).count(),
+            "the workspace was built for another robot"
+        );
         for (slot, m) in buffers.mass_loads[i].iter_mut().zip(robot.all_masses(i)) {
             let (force, moment) = mass_load(m, frame, &g_local, &omega, &epsilon);
             let r = m.position_local - link.body.start;

@@ -147,7 +147,13 @@ pub fn stresses(props: &SectionProperties, f: &SectionForces, yield_strength: f6
         )
     };
     let magnitude = axial + bending;
-    let sigma = if f.n < 0.0 { -magnitude } else { magnitude };
+    // The sign of N decides tension or compression only where N matters:
+    // round-off in an N that vanishes (1e-12 of the stress) reads as tension.
+    let sigma = if f.n < 0.0 && axial > 1e-12 * magnitude {
+        -magnitude
+    } else {
+        magnitude
+    };
     let tau = f.t.abs() / props.torsion_modulus + transverse;
     let sigma_eq = (sigma * sigma + 3.0 * tau * tau).sqrt();
     let safety = if sigma_eq == 0.0 {
@@ -199,12 +205,15 @@ mod tests {
     #[test]
     fn properties_come_from_the_shape() {
         let p = SectionProperties::new(&BOX);
-        assert_eq!(p.area, BOX.area());
-        assert_eq!(p.section_modulus_v, BOX.section_modulus_v());
-        assert_eq!(p.section_modulus_w, BOX.section_modulus_w());
-        assert_eq!(p.torsion_modulus, BOX.torsion_modulus());
-        assert_eq!(p.shear_factor_v, BOX.shear_factor_v());
-        assert_eq!(p.shear_factor_w, BOX.shear_factor_w());
+        // Equal to round-off: an optimised build may fold the shape's
+        // constants differently.
+        let same = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+        assert!(same(p.area, BOX.area()));
+        assert!(same(p.section_modulus_v, BOX.section_modulus_v()));
+        assert!(same(p.section_modulus_w, BOX.section_modulus_w()));
+        assert!(same(p.torsion_modulus, BOX.torsion_modulus()));
+        assert!(same(p.shear_factor_v, BOX.shear_factor_v()));
+        assert!(same(p.shear_factor_w, BOX.shear_factor_w()));
         assert!(!p.round);
         assert!(SectionProperties::new(&TUBE).round);
     }
