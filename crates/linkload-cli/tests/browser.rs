@@ -268,3 +268,16 @@ fn turning_a_load_type_off_removes_its_colour() {
         "diagram colours remain: {hidden:?}"
     );
 }
+
+#[test]
+fn the_stress_bands_show_when_asked_for() {
+    let area = scene_box(&status("step=9&show=stress", "box3"));
+    let with = screenshot("step=9&show=stress", "stress-on");
+    let without = screenshot("step=9&show=", "stress-off");
+    let pixels = (area.2 - area.0) * (area.3 - area.1);
+    let changed = differing_pixels(&with, &without, area);
+    assert!(
+        changed * 500 > pixels,
+        "the σ_eq bands changed only {changed} of {pixels} pixels"
+    );
+}

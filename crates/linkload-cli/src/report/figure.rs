@@ -218,6 +218,32 @@ fn value(x: f64) -> Value {
     json!((x * factor).round() / factor)
 }
 
+/// A coordinate of a diagram line (m), to 1 mm: the drawing of an ordinate
+/// needs no more.
+fn coord_mm(x: f64) -> Value {
+    json!((x * 1e3).round() / 1e3)
+}
+
+/// Coordinates of diagram lines, to 1 mm (see [`coord_mm`]).
+fn xyz_mm(points: impl Iterator<Item = Option<Vec3>>) -> (Vec<Value>, Vec<Value>, Vec<Value>) {
+    let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
+    for p in points {
+        match p {
+            Some(p) => {
+                x.push(coord_mm(p.x));
+                y.push(coord_mm(p.y));
+                z.push(coord_mm(p.z));
+            }
+            None => {
+                x.push(Value::Null);
+                y.push(Value::Null);
+                z.push(Value::Null);
+            }
+        }
+    }
+    (x, y, z)
+}
+
 fn xyz(points: impl Iterator<Item = Option<Vec3>>) -> (Vec<Value>, Vec<Value>, Vec<Value>) {
     let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
     for p in points {
@@ -387,7 +413,7 @@ fn scene_at(
                 .iter()
                 .zip(&d.tips)
                 .flat_map(|(b, t)| [Some(*b), Some(*t), None]);
-            let (x, y, z) = xyz(hatch);
+            let (x, y, z) = xyz_mm(hatch);
             let mut t = json!({ "x": x, "y": y, "z": z });
             if full {
                 merge(
@@ -401,7 +427,7 @@ fn scene_at(
             }
             traces.push(t);
             // The curve through the tips, with the values on hover.
-            let (x, y, z) = xyz(d.tips.iter().map(|t| Some(*t)));
+            let (x, y, z) = xyz_mm(d.tips.iter().map(|t| Some(*t)));
             let custom: Vec<Value> = (0..d.s.len())
                 .map(|k| json!([coord(d.s[k]), value(d.values[k])]))
                 .collect();
@@ -445,48 +471,78 @@ fn scene_at(
                 .chain(d.tips.iter().copied())
                 .chain(d.base.last().copied())
                 .map(Some);
-            let (x, y, z) = xyz(outline);
-            let mut t = json!({ "x": x, "y": y, "z": z });
+            let (x, y, z) = xyz_mm(outline);
+            let point = |k: usize| json!([coord(d.s[k]), value(d.values[k])]);
+            let last = d.s.len() - 1;
+            let custom: Vec<Value> = std::iter::once(point(0))
+                .chain((0..d.s.len()).map(point))
+                .chain(std::iter::once(point(last)))
+                .collect();
+            let hover = format!(
+                "link {} ({})<br>s = %{{customdata[0]}} m, t = {} s<br>{} = %{{customdata[1]}} {}<extra></extra>",
+                i + 1,
+                page_text(&link.name),
+                value(snap.t),
+                c.symbol(),
+                c.unit()
+            );
+            let mut t =
+                json!({ "x": x, "y": y, "z": z, "customdata": custom, "hovertemplate": hover });
             if full {
                 merge(
                     &mut t,
                     json!({ "type": "scatter3d", "mode": "lines",
                              "name": format!("{} internal [{}]", c.symbol(), c.unit()),
                              "legendgroup": internal_group(c), "showlegend": i == 0,
-                             "visible": "legendonly", "hoverinfo": "name",
+                             "visible": "legendonly",
                              "line": { "color": INTERNAL_COLOURS[i % 2], "width": 3 },
                              "meta": { "group": internal_group(c) }, "scene": "scene" }),
                 );
             }
-            let _ = link;
             traces.push(t);
         }
     }
-    // The equivalent stress along every link, as a coloured band on the
-    // centerline (visible through see-through links).
+    // The equivalent stress along every link, as coloured bands along two
+    // opposite outer edges of its section.
     for (i, link) in robot.links().iter().enumerate() {
         let props = &robot.props()[i];
         let section = linkload::stress::SectionProperties::new(&link.body.shape);
-        let points: Vec<Vec3> = (0..sections)
-            .map(|j| {
-                let s = section_s(props.length, sections, j);
-                ws.frames[i].point_position(&props.centerline_point(&link.body, s))
-            })
-            .collect();
-        let sigma: Vec<Value> = (0..sections)
+        let (h, b) = link.body.shape.extents();
+        // Two opposite edges: one of them faces any viewer.
+        let offsets: [(f64, f64); 2] = if link.body.shape.is_round() {
+            let r = std::f64::consts::FRAC_1_SQRT_2;
+            [(r * h / 2.0, r * b / 2.0), (-r * h / 2.0, -r * b / 2.0)]
+        } else {
+            [(h / 2.0, b / 2.0), (-h / 2.0, -b / 2.0)]
+        };
+        let along: Vec<(f64, Value)> = (0..sections)
             .map(|j| {
                 let s = section_s(props.length, sections, j);
                 let st = linkload::strength::stresses_at(&section, &ws.internal.links[i], s, None);
-                value(st.sigma_eq / 1e6)
+                (s, value(st.sigma_eq / 1e6))
             })
             .collect();
-        let (x, y, z) = xyz(points.iter().map(|p| Some(*p)));
+        let mut points = Vec::new();
+        let mut sigma = Vec::new();
+        for (dv, dw) in offsets {
+            for (s, v) in &along {
+                let p = props.centerline_point(&link.body, *s)
+                    + props.axes.v * (1.03 * dv)
+                    + props.axes.w * (1.03 * dw);
+                points.push(Some(ws.frames[i].point_position(&p)));
+                sigma.push(v.clone());
+            }
+            points.push(None);
+            sigma.push(json!(0.0));
+        }
+        let (x, y, z) = xyz_mm(points.into_iter());
         let mut t = json!({ "x": x, "y": y, "z": z, "line": { "color": sigma } });
         if full {
-            let line = json!({ "color": t["line"]["color"].clone(), "width": 14, "colorscale": "Turbo",
+            let line = json!({ "color": t["line"]["color"].clone(), "width": 8, "colorscale": "YlOrRd", "reversescale": true,
                                "cmin": 0.0, "cmax": value(scales.sigma_max / 1e6),
                                "showscale": i == 0,
-                               "colorbar": { "title": { "text": "σ_eq [MPa]" }, "x": 0.63, "len": 0.6 } });
+                               "colorbar": { "title": { "text": "σ_eq [MPa]" }, "x": 0.01, "xanchor": "left",
+                                             "y": 0.55, "len": 0.5, "thickness": 14 } });
             merge(
                 &mut t,
                 json!({ "type": "scatter3d", "mode": "lines", "name": "σ_eq along the links [MPa]",
@@ -514,7 +570,7 @@ fn scene_at(
                         + dx * scales.exaggeration,
                 )
             });
-            let (x, y, z) = xyz(points);
+            let (x, y, z) = xyz_mm(points);
             let mut t = json!({ "x": x, "y": y, "z": z });
             if full {
                 merge(
