@@ -131,11 +131,12 @@ pub struct ReportArgs {
     #[arg(long, value_name = "FORMAT")]
     pub figures: Option<FigureFormat>,
     /// Step k whose instant the static figures show (default: the step of
-    /// the largest load of the cycle).
-    #[arg(long, value_name = "K")]
+    /// the largest distributed force of the cycle, or the nearest kept one
+    /// when a cycle of more than 360 steps is thinned).
+    #[arg(long, value_name = "K", requires = "figures")]
     pub at_step: Option<usize>,
     /// View of the arm in the static figures.
-    #[arg(long, value_name = "VIEW", default_value = "iso")]
+    #[arg(long, value_name = "VIEW", default_value = "iso", requires = "figures")]
     pub view: ViewArg,
 }
 

@@ -11,6 +11,8 @@ use std::process::ExitCode;
 
 /// Exit code of a run that failed on its input or its outputs.
 const EXIT_FAILURE: u8 = 1;
+/// Exit code of a wrong command-line argument (clap uses it too).
+const EXIT_USAGE: u8 = 2;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -23,9 +25,12 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            match e.downcast_ref::<run::Verdict>() {
-                Some(verdict) => ExitCode::from(verdict.exit_code()),
-                None => ExitCode::from(EXIT_FAILURE),
+            if let Some(verdict) = e.downcast_ref::<run::Verdict>() {
+                ExitCode::from(verdict.exit_code())
+            } else if e.downcast_ref::<run::UsageError>().is_some() {
+                ExitCode::from(EXIT_USAGE)
+            } else {
+                ExitCode::from(EXIT_FAILURE)
             }
         }
     }

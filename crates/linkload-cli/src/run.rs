@@ -92,6 +92,19 @@ pub enum Verdict {
     },
 }
 
+/// A command-line argument that the model shows to be wrong (exit code 2,
+/// like the arguments clap rejects).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UsageError {}
+
 /// Exit code of a run whose safety factor is below `--min-safety`.
 pub const EXIT_UNSAFE: u8 = 3;
 /// Exit code of a run whose gripper error exceeds `--max-deflection`.
@@ -128,10 +141,10 @@ impl std::fmt::Display for Verdict {
                 f,
                 "the design falls short: the smallest safety factor against yield is {} \
                  (link {link}, s = {} m, t = {} s), below the required {}",
-                output::table::num(*safety, 4),
+                output::table::num(*safety, 9),
                 output::table::num(*s, 4),
                 output::table::num(*t, 4),
-                output::table::num(*limit, 4)
+                output::table::num(*limit, 9)
             ),
         }
     }
@@ -172,10 +185,11 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     if let Some((_, Some(step), _)) = config.figures
         && step > cycle.steps
     {
-        anyhow::bail!(
+        return Err(UsageError(format!(
             "--at-step {step} is past the last step of the cycle ({})",
             cycle.steps
-        );
+        ))
+        .into());
     }
     let robot = model.robot();
     let dir = &config.output;
@@ -219,6 +233,9 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     };
     let keep = config.report.is_some() || config.figures.is_some();
     let mut recording = Recording::new(&model);
+    if let Some((_, Some(step), _)) = config.figures {
+        recording = recording.keeping(step);
+    }
     let summary = run_cycle(&model, |sample| -> io::Result<()> {
         kinematics.write(sample)?;
         loads.write(robot, sample)?;

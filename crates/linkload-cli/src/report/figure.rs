@@ -74,6 +74,9 @@ impl Scales {
     }
 }
 
+/// Most sections across a heat map.
+pub const MAX_HEATMAP_COLUMNS: usize = 41;
+
 /// Colour of the deflected shape.
 pub const DEFLECTION_COLOUR: &str = "#d62728";
 /// Fraction of the reach that the largest elastic displacement of the cycle
@@ -309,7 +312,10 @@ fn scene_at(
     full: bool,
 ) -> SceneAt {
     let robot = model.robot();
-    let sections = model.cycle().sections;
+    // Drawn at no more than MAX_HEATMAP_COLUMNS evenly spaced sections per
+    // link: the distributed loads are affine in s, so the drawing loses
+    // nothing, and a fine model's frames stay small.
+    let sections = model.cycle().sections.min(MAX_HEATMAP_COLUMNS);
     let sizes = GlyphSizes::new(robot);
     let mut ws = Workspace::new(robot);
     ws.joints.clone_from(&snap.joints);
@@ -846,16 +852,29 @@ pub fn heatmap(model: &Model, recording: &Recording, c: LoadComponent) -> Value 
         "height": 340, "margin": { "l": 60, "r": 20, "t": 50, "b": 45 },
     });
     let width = 1.0 / n as f64;
+    // At most MAX_HEATMAP_COLUMNS sections across, evenly chosen (both ends
+    // kept): the loads are affine in s, so nothing is lost between them.
+    let columns: Vec<usize> = if sections <= MAX_HEATMAP_COLUMNS {
+        (0..sections).collect()
+    } else {
+        (0..MAX_HEATMAP_COLUMNS)
+            .map(|k| {
+                ((k * (sections - 1)) as f64 / (MAX_HEATMAP_COLUMNS - 1) as f64).round() as usize
+            })
+            .collect()
+    };
     for (i, props) in robot.props().iter().enumerate() {
-        let s: Vec<Value> = (0..sections)
-            .map(|j| coord(section_s(props.length, sections, j)))
+        let s: Vec<Value> = columns
+            .iter()
+            .map(|&j| coord(section_s(props.length, sections, j)))
             .collect();
         let z: Vec<Vec<Value>> = recording
             .snapshots
             .iter()
             .map(|snap| {
-                (0..sections)
-                    .map(|j| value(c.value(&snap.loads[i], section_s(props.length, sections, j))))
+                columns
+                    .iter()
+                    .map(|&j| value(c.value(&snap.loads[i], section_s(props.length, sections, j))))
                     .collect()
             })
             .collect();

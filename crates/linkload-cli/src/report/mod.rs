@@ -48,6 +48,7 @@ pub struct Recording {
     pub snapshots: Vec<Snapshot>,
     stride: usize,
     last_step: usize,
+    keep_step: Option<usize>,
 }
 
 /// Every how many steps a position is kept so that at most `limit` of the
@@ -64,12 +65,23 @@ impl Recording {
             snapshots: Vec::new(),
             stride: stride(positions, MAX_HEATMAP_ROWS),
             last_step: model.cycle().steps,
+            keep_step: None,
         }
+    }
+
+    /// The same, also keeping step `step` whatever the stride (the instant
+    /// of the static figures).
+    pub fn keeping(mut self, step: usize) -> Recording {
+        self.keep_step = Some(step);
+        self
     }
 
     /// Keeps `sample` if it falls on the stride (the last step always does).
     pub fn record(&mut self, sample: &Sample<'_>) {
-        if sample.step.is_multiple_of(self.stride) || sample.step == self.last_step {
+        if sample.step.is_multiple_of(self.stride)
+            || sample.step == self.last_step
+            || Some(sample.step) == self.keep_step
+        {
             let ws = sample.workspace;
             self.snapshots.push(Snapshot {
                 step: sample.step,
