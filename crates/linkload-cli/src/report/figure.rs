@@ -229,39 +229,27 @@ fn coord_mm(x: f64) -> Value {
 
 /// Coordinates of diagram lines, to 1 mm (see [`coord_mm`]).
 fn xyz_mm(points: impl Iterator<Item = Option<Vec3>>) -> (Vec<Value>, Vec<Value>, Vec<Value>) {
-    let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
-    for p in points {
-        match p {
-            Some(p) => {
-                x.push(coord_mm(p.x));
-                y.push(coord_mm(p.y));
-                z.push(coord_mm(p.z));
-            }
-            None => {
-                x.push(Value::Null);
-                y.push(Value::Null);
-                z.push(Value::Null);
-            }
-        }
-    }
-    (x, y, z)
+    xyz_rounded(points, coord_mm)
 }
 
+/// Coordinates of points, to 0.1 mm; `None` breaks a line.
 fn xyz(points: impl Iterator<Item = Option<Vec3>>) -> (Vec<Value>, Vec<Value>, Vec<Value>) {
+    xyz_rounded(points, coord)
+}
+
+fn xyz_rounded(
+    points: impl Iterator<Item = Option<Vec3>>,
+    round: fn(f64) -> Value,
+) -> (Vec<Value>, Vec<Value>, Vec<Value>) {
     let (mut x, mut y, mut z) = (Vec::new(), Vec::new(), Vec::new());
     for p in points {
-        match p {
-            Some(p) => {
-                x.push(coord(p.x));
-                y.push(coord(p.y));
-                z.push(coord(p.z));
-            }
-            None => {
-                x.push(Value::Null);
-                y.push(Value::Null);
-                z.push(Value::Null);
-            }
-        }
+        let (a, b, c) = match p {
+            Some(p) => (round(p.x), round(p.y), round(p.z)),
+            None => (Value::Null, Value::Null, Value::Null),
+        };
+        x.push(a);
+        y.push(b);
+        z.push(c);
     }
     (x, y, z)
 }
