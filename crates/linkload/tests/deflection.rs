@@ -6,12 +6,12 @@
 
 mod common;
 
-use common::{G, dh, link};
+use common::{G, dh, evaluate, link};
 use linkload::deflection::{
     ArmDeflection, SectionStiffness, arm_deflection, section_deflection, stiffnesses,
 };
 use linkload::internal::{LinkInternal, Piece};
-use linkload::{Cycle, JointType, Model, MotionLaw, Robot, Shape, VAxis, Vec3, Workspace};
+use linkload::{JointType, MotionLaw, Robot, Shape, VAxis, Vec3};
 
 const ROUND_OFF: f64 = 1e-12;
 
@@ -118,22 +118,6 @@ fn textbook_cantilevers() {
     );
 }
 
-fn evaluate(robot: &Robot, motion: Vec<MotionLaw>) -> Workspace {
-    let model = Model::new(
-        robot.clone(),
-        motion,
-        Cycle {
-            duration: 1.0,
-            steps: 1,
-            sections: 2,
-        },
-    )
-    .expect("valid");
-    let mut ws = Workspace::new(robot);
-    model.evaluate(&mut ws, 0.0);
-    ws
-}
-
 fn horizontal(a: f64, start: f64, end: f64) -> linkload::Link {
     let mut l = link(
         JointType::Revolute,
@@ -151,7 +135,7 @@ fn horizontal(a: f64, start: f64, end: f64) -> linkload::Link {
 fn a_bar_under_its_own_weight_sags_as_the_textbook_says() {
     let l = 0.9;
     let robot = Robot::new(Vec3::new(0.0, 0.0, -G), vec![horizontal(l, -l, 0.0)]).expect("valid");
-    let ws = evaluate(&robot, vec![MotionLaw::fixed(0.0).expect("law")]);
+    let ws = evaluate(&robot, vec![MotionLaw::fixed(0.0).expect("law")], 0.0);
     let k = SectionStiffness::of_link(&robot, 0).expect("E and G");
     let w = robot.props()[0].mass_per_length * G;
     let d = section_deflection(&ws.internal.links[0], &k, l);
@@ -184,8 +168,8 @@ fn two_locked_links_bend_like_one_cantilever_of_the_total_length() {
     )
     .expect("valid");
     let locked = || MotionLaw::fixed(0.0).expect("law");
-    let ws_two = evaluate(&two, vec![locked(), locked()]);
-    let ws_one = evaluate(&one, vec![locked()]);
+    let ws_two = evaluate(&two, vec![locked(), locked()], 0.0);
+    let ws_one = evaluate(&one, vec![locked()], 0.0);
     let (mut d_two, mut d_one) = (ArmDeflection::default(), ArmDeflection::default());
     arm_deflection(
         &two,
@@ -224,7 +208,7 @@ fn a_compliant_joint_adds_its_rotation_to_the_gripper() {
         .expect("valid")
         .with_joint_stiffness(1, k_joint)
         .expect("stiffness");
-    let ws = evaluate(&robot, vec![MotionLaw::fixed(0.0).expect("law")]);
+    let ws = evaluate(&robot, vec![MotionLaw::fixed(0.0).expect("law")], 0.0);
     let mut arm = ArmDeflection::default();
     arm_deflection(&robot, &ws, &stiffnesses(&robot).expect("stiff"), &mut arm);
     let m = robot.props()[0].mass;
@@ -258,7 +242,7 @@ fn the_deflected_centerline_ends_where_the_gripper_error_says() {
         MotionLaw::constant_velocity(0.2, 0.5).expect("law"),
         MotionLaw::fixed(0.4).expect("law"),
     ];
-    let ws = evaluate(&robot, motion);
+    let ws = evaluate(&robot, motion, 0.0);
     let k = stiffnesses(&robot).expect("stiff");
     let mut arm = ArmDeflection::default();
     arm_deflection(&robot, &ws, &k, &mut arm);

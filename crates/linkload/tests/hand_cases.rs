@@ -4,10 +4,9 @@
 
 mod common;
 
-use common::{G, assert_close, dh, link};
+use common::{G, assert_close, dh, evaluate, link};
 use linkload::{
-    Cycle, JointType, LoadComponent, Model, MotionLaw, Robot, Shape, VAxis, Vec3, Workspace,
-    run_cycle,
+    Cycle, JointType, LoadComponent, Model, MotionLaw, Robot, Shape, VAxis, Vec3, run_cycle,
 };
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2};
 
@@ -18,22 +17,6 @@ const DENSITY: f64 = 7850.0;
 
 fn gravity() -> Vec3 {
     Vec3::new(0.0, 0.0, -G)
-}
-
-fn evaluate(robot: &Robot, motion: Vec<MotionLaw>, t: f64) -> Workspace {
-    let model = Model::new(
-        robot.clone(),
-        motion,
-        Cycle {
-            duration: 1.0,
-            steps: 1,
-            sections: 2,
-        },
-    )
-    .expect("valid model");
-    let mut ws = Workspace::new(robot);
-    model.evaluate(&mut ws, t);
-    ws
 }
 
 #[test]

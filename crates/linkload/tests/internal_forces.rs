@@ -6,30 +6,12 @@
 
 mod common;
 
-use common::{G, assert_close, dh, link, random_arm, seeded};
+use common::{G, assert_close, dh, evaluate, link, random_arm, seeded};
 use linkload::internal::InternalComponent;
-use linkload::{
-    Cycle, JointType, Model, MotionLaw, PointMass, Robot, Shape, VAxis, Vec3, Workspace,
-};
+use linkload::{JointType, MotionLaw, PointMass, Robot, Shape, VAxis, Vec3};
 use proptest::prelude::*;
 
 const ROUND_OFF: f64 = 1e-12;
-
-fn evaluate(robot: &Robot, motion: Vec<MotionLaw>, t: f64) -> Workspace {
-    let model = Model::new(
-        robot.clone(),
-        motion,
-        Cycle {
-            duration: 1.0,
-            steps: 1,
-            sections: 2,
-        },
-    )
-    .expect("valid model");
-    let mut ws = Workspace::new(robot);
-    model.evaluate(&mut ws, t);
-    ws
-}
 
 /// A horizontal bar along x₁ from the joint axis (s = 0) to s = L, v up.
 fn cantilever(length: f64) -> Robot {

@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use linkload::{
-    Body, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, MotionLaw, Robot, Shape,
-    SplineEnds, VAxis, Vec3,
+    Body, Cycle, Dh, Joint, JointLimits, JointType, Link, MassDensity, Material, Model, MotionLaw,
+    Robot, Shape, SplineEnds, VAxis, Vec3, Workspace,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -58,6 +58,24 @@ pub fn link(kind: JointType, dh: Dh, start: Vec3, end: Vec3, shape: Shape, v_axi
 /// DH constants.
 pub fn dh(theta: f64, d: f64, a: f64, alpha: f64) -> Dh {
     Dh { theta, d, a, alpha }
+}
+
+/// Evaluates `robot` under `motion` at instant `t` (s): joint states,
+/// kinematics, distributed loads and internal forces.
+pub fn evaluate(robot: &Robot, motion: Vec<MotionLaw>, t: f64) -> Workspace {
+    let model = Model::new(
+        robot.clone(),
+        motion,
+        Cycle {
+            duration: 1.0,
+            steps: 1,
+            sections: 2,
+        },
+    )
+    .expect("valid model");
+    let mut ws = Workspace::new(robot);
+    model.evaluate(&mut ws, t);
+    ws
 }
 
 /// `|actual − expected| ≤ tol`, with a message naming the quantity.
