@@ -189,11 +189,6 @@ impl StrengthEnvelope {
             .map(|(i, l)| (i, l.safety))
             .min_by(|a, b| a.1.value.total_cmp(&b.1.value))
     }
-
-    /// The section properties used for link `i`'s stresses.
-    pub fn section(&self, i: usize) -> &SectionProperties {
-        &self.sections[i]
-    }
 }
 
 /// Safety factor `yield / σ_eq`; infinite without a yield strength or
