@@ -292,7 +292,6 @@ pub fn capacity(
     let mut zero = LinkInternal::default();
     let (mut d_first, mut d_second) = (ArmDeflection::default(), ArmDeflection::default());
     let speed = parameter == Parameter::Speed;
-    let sampled = model.cycle().sections;
     let mut best = LAMBDA_CAP;
     let mut binding: Option<Binding> = None;
     for step in 0..model.cycle().positions() {
@@ -318,11 +317,11 @@ pub fn capacity(
                     pieces: Vec::with_capacity(a.pieces.len()),
                 };
                 blend(a, b, lambda, &mut out);
-                worst_stress(&sections[i], &out, sampled).0
+                worst_stress(&sections[i], &out).0
             };
             if g(0.0) > bound {
                 blend(a, b, 0.0, &mut blended);
-                let s = worst_stress(&sections[i], &blended, sampled).1;
+                let s = worst_stress(&sections[i], &blended).1;
                 return Err(CapacityError::InfeasibleAtZero(Binding {
                     governing: Governing::Safety { link: i + 1, s },
                     step,
@@ -332,7 +331,7 @@ pub fn capacity(
             if let Some(lambda) = largest_feasible(g, bound, best) {
                 best = lambda;
                 blend(a, b, lambda, &mut blended);
-                let s = worst_stress(&sections[i], &blended, sampled).1;
+                let s = worst_stress(&sections[i], &blended).1;
                 binding = Some(Binding {
                     governing: Governing::Safety { link: i + 1, s },
                     step,

@@ -315,7 +315,7 @@ pub fn run_cycle<E>(
     let robot = &model.robot;
     let mut ws = Workspace::new(robot);
     let mut envelope = LoadEnvelope::new(robot.dof());
-    let mut strength = StrengthEnvelope::new(robot, model.cycle.sections);
+    let mut strength = StrengthEnvelope::new(robot);
     let stiffness = stiffnesses(robot);
     let mut deflection = ArmDeflection::default();
     let mut gripper = GripperEnvelope {

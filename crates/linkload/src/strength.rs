@@ -6,7 +6,7 @@
 use crate::internal::InternalComponent;
 use crate::kinematics::Workspace;
 use crate::model::Robot;
-use crate::stress::{SectionProperties, Stresses};
+use crate::stress::{SectionForces, SectionProperties, Stresses};
 
 /// A peak of a quantity along a link at one instant of the cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,17 +76,11 @@ pub struct StrengthEnvelope {
     efforts: Vec<PeakRange>,
     sections: Vec<SectionProperties>,
     yields: Vec<Option<f64>>,
-    sampled: usize,
 }
 
-/// Uniform samples per piece scanned for the largest equivalent stress
-/// before refining it (σ_eq is not a polynomial in s).
-const STRESS_SCAN: usize = 16;
-
 impl StrengthEnvelope {
-    /// An envelope for `robot`, with `sections` sampled sections per link,
-    /// that has seen no sample yet.
-    pub fn new(robot: &Robot, sections: usize) -> StrengthEnvelope {
+    /// An envelope for `robot` that has seen no sample yet.
+    pub fn new(robot: &Robot) -> StrengthEnvelope {
         let empty = PeakRange::empty();
         let none = |value| Peak {
             value,
@@ -114,31 +108,43 @@ impl StrengthEnvelope {
                 .iter()
                 .map(|l| l.body.material.yield_strength)
                 .collect(),
-            sampled: sections,
         }
     }
 
     /// Takes in the internal forces and joint reactions in `ws` at step
     /// `step`, instant `t` (s).
     pub fn update(&mut self, ws: &Workspace, step: usize, t: f64) {
+        let mut buffer = [Probe::default(); MAX_CUTS];
         for (i, (link, internal)) in self.links.iter_mut().zip(&ws.internal.links).enumerate() {
-            for c in InternalComponent::ALL {
-                let ((lo, s_lo), (hi, s_hi)) = internal.extremes(c);
-                let range = &mut link.internal[c.index()];
-                range.offer_min(Peak {
-                    value: lo,
-                    s: s_lo,
-                    t,
-                    step,
-                });
-                range.offer_max(Peak {
-                    value: hi,
-                    s: s_hi,
-                    t,
-                    step,
-                });
+            let section = &self.sections[i];
+            // One pass over the cuts of every piece (its ends and the critical
+            // points of all six forces) gives the forces' exact extremes and
+            // a bound on σ_eq.
+            let mut sigma_bound = f64::NEG_INFINITY;
+            for piece in &internal.pieces {
+                let cuts = Cuts::of(section, piece, &mut buffer);
+                for probe in cuts.probes() {
+                    for c in InternalComponent::ALL {
+                        let peak = Peak {
+                            value: c.of(&probe.wrench),
+                            s: probe.s,
+                            t,
+                            step,
+                        };
+                        let range = &mut link.internal[c.index()];
+                        range.offer_min(peak);
+                        range.offer_max(peak);
+                    }
+                }
+                sigma_bound = sigma_bound.max(cuts.bound(section));
             }
-            let (sigma_eq, s) = worst_stress(&self.sections[i], internal, self.sampled);
+            // The exact search runs only when this instant could beat the
+            // worst stress of the cycle so far: which instants it runs for
+            // does not change the result.
+            if sigma_bound <= link.sigma_eq.value {
+                continue;
+            }
+            let (sigma_eq, s) = worst_stress(section, internal);
             if sigma_eq > link.sigma_eq.value {
                 link.sigma_eq = Peak {
                     value: sigma_eq,
@@ -146,11 +152,8 @@ impl StrengthEnvelope {
                     t,
                     step,
                 };
-            }
-            let safety = safety_factor(self.yields[i], sigma_eq);
-            if safety < link.safety.value {
                 link.safety = Peak {
-                    value: safety,
+                    value: safety_factor(self.yields[i], sigma_eq),
                     s,
                     t,
                     step,
@@ -214,70 +217,160 @@ pub fn stresses_at(
     )
 }
 
-/// The largest equivalent stress along a link (Pa) and where (m).
+/// Relative gap at which the search for the largest σ_eq along a link
+/// stops: the value [`worst_stress`] returns is proved to be within this
+/// fraction of the exact maximum.
+pub const STRESS_TOLERANCE: f64 = 1e-13;
+
+/// The largest equivalent stress along a link (Pa) and where (m), within
+/// [`STRESS_TOLERANCE`] of the exact maximum.
 ///
-/// σ_eq(s) combines absolute values and a square root of the internal
-/// forces, so it is not a polynomial: the `sections` sampled sections are
-/// candidates, and each piece is scanned at its ends, at the critical points
-/// of every internal force and at [`STRESS_SCAN`] uniform points; the best
-/// candidate of each piece is refined by golden-section search on its
-/// neighbourhood.
+/// σ_eq(s) combines absolute values and square roots of the internal
+/// forces, so it is not a polynomial, but it is increasing in the magnitude
+/// of each of them ([`crate::stress`]). Each piece is cut at the critical
+/// points of all six internal forces; between two cuts every force is
+/// monotone, so the largest magnitude of each over the interval is at one of
+/// its ends, and σ_eq of those six magnitudes bounds σ_eq on the interval.
+/// Intervals whose bound cannot beat the best value found are dropped; the
+/// others are halved (branch and bound) until the bound is within the
+/// tolerance. In the common case, where the forces peak together (at the
+/// root of the link, say), no interval needs halving and the result is the
+/// exact value at a cut. Ties keep the smallest s. Allocates nothing.
 pub fn worst_stress(
     section: &SectionProperties,
     internal: &crate::internal::LinkInternal,
-    sections: usize,
 ) -> (f64, f64) {
     let mut best = (f64::NEG_INFINITY, 0.0);
-    // The sampled sections themselves, as the per-section outputs evaluate
-    // them: the worst found is never below theirs.
-    let length = internal.pieces.last().map_or(0.0, |p| p.s1);
-    for j in 0..sections.max(2) {
-        let s = crate::loads::section_s(length, sections.max(2), j);
-        let v = crate::stress::stresses(section, &internal.at(s).into(), f64::INFINITY).sigma_eq;
-        if v > best.0 {
-            best = (v, s);
-        }
-    }
+    let mut buffer = [Probe::default(); MAX_CUTS];
     for piece in &internal.pieces {
-        let f =
-            |s: f64| crate::stress::stresses(section, &piece.at(s).into(), f64::INFINITY).sigma_eq;
-        let (a, b) = (piece.s0, piece.s1);
-        let mut local = (f(a), a);
-        let consider = |s: f64, local: &mut (f64, f64)| {
-            let v = f(s);
-            if v > local.0 {
-                *local = (v, s);
-            }
-        };
-        consider(b, &mut local);
-        for c in InternalComponent::ALL {
-            for s in piece.polynomial(c).critical_points(a, b) {
-                consider(s, &mut local);
-            }
+        let cuts = Cuts::of(section, piece, &mut buffer);
+        for probe in cuts.probes() {
+            probe.offer(&mut best);
         }
-        let h = (b - a) / STRESS_SCAN as f64;
-        for k in 1..STRESS_SCAN {
-            consider(a + h * k as f64, &mut local);
-        }
-        // Golden-section refinement on the bracket around the best candidate.
-        let (mut lo, mut hi) = ((local.1 - h).max(a), (local.1 + h).min(b));
-        let ratio = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..60 {
-            if hi - lo <= 1e-12 * (b - a).max(1e-300) {
-                break;
-            }
-            let x1 = hi - ratio * (hi - lo);
-            let x2 = lo + ratio * (hi - lo);
-            if f(x1) >= f(x2) {
-                hi = x2;
-            } else {
-                lo = x1;
-            }
-        }
-        consider(0.5 * (lo + hi), &mut local);
-        if local.0 > best.0 {
-            best = local;
+        for pair in cuts.probes().windows(2) {
+            refine(section, piece, &pair[0], &pair[1], &mut best);
         }
     }
     best
+}
+
+/// Most cuts of a piece: its two ends and up to two critical points of each
+/// of the six internal forces.
+const MAX_CUTS: usize = 2 + 2 * 6;
+
+/// One evaluated point of a piece: its arclength (m), the internal forces
+/// there and σ_eq (Pa).
+#[derive(Debug, Clone, Copy, Default)]
+struct Probe {
+    s: f64,
+    wrench: crate::internal::SectionWrench,
+    sigma_eq: f64,
+}
+
+impl Probe {
+    fn at(section: &SectionProperties, piece: &crate::internal::Piece, s: f64) -> Probe {
+        let wrench = piece.at(s);
+        Probe {
+            s,
+            wrench,
+            sigma_eq: crate::stress::stresses(section, &wrench.into(), f64::INFINITY).sigma_eq,
+        }
+    }
+
+    /// Raises `best` (σ_eq, s) to this probe's; ties keep `best`.
+    fn offer(&self, best: &mut (f64, f64)) {
+        if self.sigma_eq > best.0 {
+            *best = (self.sigma_eq, self.s);
+        }
+    }
+
+    /// σ_eq of the larger magnitudes of `self`'s and `other`'s forces: a
+    /// bound of σ_eq between them when every force is monotone there.
+    fn bound(&self, other: &Probe, section: &SectionProperties) -> f64 {
+        let (a, b) = (
+            SectionForces::from(self.wrench),
+            SectionForces::from(other.wrench),
+        );
+        let larger = |x: f64, y: f64| x.abs().max(y.abs());
+        let magnitudes = SectionForces {
+            n: larger(a.n, b.n),
+            qv: larger(a.qv, b.qv),
+            qw: larger(a.qw, b.qw),
+            t: larger(a.t, b.t),
+            mv: larger(a.mv, b.mv),
+            mw: larger(a.mw, b.mw),
+        };
+        crate::stress::stresses(section, &magnitudes, f64::INFINITY).sigma_eq
+    }
+}
+
+/// A piece evaluated at its cuts, in order of s: between two consecutive
+/// cuts every internal force is monotone.
+struct Cuts<'a> {
+    probes: &'a [Probe],
+}
+
+impl<'a> Cuts<'a> {
+    /// Evaluates `piece` at its cuts into `buffer`.
+    fn of(
+        section: &SectionProperties,
+        piece: &crate::internal::Piece,
+        buffer: &'a mut [Probe; MAX_CUTS],
+    ) -> Cuts<'a> {
+        let (a, b) = (piece.s0, piece.s1);
+        let mut at = [0.0; MAX_CUTS];
+        at[0] = a;
+        at[1] = b;
+        let mut count = 2;
+        for c in InternalComponent::ALL {
+            for s in piece.polynomial(c).critical_points(a, b) {
+                at[count] = s;
+                count += 1;
+            }
+        }
+        at[..count].sort_unstable_by(f64::total_cmp);
+        for (probe, &s) in buffer.iter_mut().zip(&at[..count]) {
+            *probe = Probe::at(section, piece, s);
+        }
+        Cuts {
+            probes: &buffer[..count],
+        }
+    }
+
+    fn probes(&self) -> &'a [Probe] {
+        self.probes
+    }
+
+    /// A bound of σ_eq over the whole piece.
+    fn bound(&self, section: &SectionProperties) -> f64 {
+        let probes = self.probes();
+        probes
+            .windows(2)
+            .map(|pair| pair[0].bound(&pair[1], section))
+            .chain(probes.iter().map(|p| p.sigma_eq))
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+/// Branch and bound between two probes of `piece` across which every force
+/// is monotone: halves the interval while its bound exceeds `best` by more
+/// than [`STRESS_TOLERANCE`], lower half first.
+fn refine(
+    section: &SectionProperties,
+    piece: &crate::internal::Piece,
+    lo: &Probe,
+    hi: &Probe,
+    best: &mut (f64, f64),
+) {
+    if lo.bound(hi, section) <= best.0 * (1.0 + STRESS_TOLERANCE) {
+        return;
+    }
+    let mid = 0.5 * (lo.s + hi.s);
+    if mid <= lo.s || mid >= hi.s {
+        return; // no f64 between the two
+    }
+    let probe = Probe::at(section, piece, mid);
+    probe.offer(best);
+    refine(section, piece, lo, &probe, best);
+    refine(section, piece, &probe, hi, best);
 }

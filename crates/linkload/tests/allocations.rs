@@ -111,7 +111,7 @@ fn a_sample_allocates_nothing_after_the_workspace_is_built() {
     .expect("valid");
     let stiffness = stiffnesses(&robot).expect("E and G");
     let mut ws = Workspace::new(&robot);
-    let mut strength = StrengthEnvelope::new(&robot, 11);
+    let mut strength = StrengthEnvelope::new(&robot);
     let mut deflection = ArmDeflection::default();
     // A first sample sizes the deflection buffers.
     model.evaluate(&mut ws, 0.0);

@@ -141,8 +141,7 @@ pub fn scales(
                     t_max = t_max.max(peak);
                 }
             }
-            sigma_max =
-                sigma_max.max(linkload::strength::worst_stress(&sections[i], internal, 2).0);
+            sigma_max = sigma_max.max(linkload::strength::worst_stress(&sections[i], internal).0);
         }
     }
     let scale = |max: f64| {

@@ -1,0 +1,116 @@
+//! Cost of one sample of the cycle, on the UR5 example and the paper's arm:
+//! effort-only inverse dynamics (the work of an RNEA) and the full
+//! per-sample analysis (kinematics, distributed loads, internal forces,
+//! joint reactions, stresses and the along-link extremes of every link).
+//!
+//! Run by hand: `cargo bench -p linkload-cli --bench per_sample`. Inputs are
+//! seeded; everything but the call is built outside the timed closure.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use linkload::Model;
+use linkload::dynamics::{RigidBody, inverse_dynamics};
+use linkload::kinematics::Workspace;
+use linkload::strength::StrengthEnvelope;
+use std::hint::black_box;
+use std::path::Path;
+
+/// The example model `name` of the repository's `examples/`.
+fn example(name: &str) -> Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(name);
+    match linkload_cli::load(&path) {
+        Ok(loaded) => loaded.model,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// A small deterministic generator (SplitMix64) for the seeded states.
+struct Seeded(u64);
+
+impl Seeded {
+    /// Uniform in [lo, hi).
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Number of seeded states cycled through, so that no branch predictor or
+/// cache learns one input.
+const STATES: usize = 64;
+
+fn efforts(c: &mut Criterion) {
+    let model = example("ur5.toml");
+    let robot = model.robot();
+    let bodies: Vec<RigidBody> = (0..robot.dof())
+        .map(|i| RigidBody::of_link(robot, i))
+        .collect();
+    let mut rng = Seeded(20251214);
+    let states: Vec<Vec<[f64; 3]>> = (0..STATES)
+        .map(|_| {
+            (0..robot.dof())
+                .map(|_| {
+                    [
+                        rng.uniform(-3.14, 3.14),
+                        rng.uniform(-2.0, 2.0),
+                        rng.uniform(-5.0, 5.0),
+                    ]
+                })
+                .collect()
+        })
+        .collect();
+    let mut ws = Workspace::new(robot);
+    let mut tau = vec![0.0; robot.dof()];
+    let mut k = 0;
+    c.bench_function("ur5/efforts", |b| {
+        b.iter(|| {
+            k = (k + 1) % STATES;
+            for (joint, [q, qd, qdd]) in ws.joints.iter_mut().zip(&states[k]) {
+                joint.q = *q;
+                joint.qd = *qd;
+                joint.qdd = *qdd;
+            }
+            inverse_dynamics(robot, &bodies, &mut ws, &mut tau);
+            black_box(&tau);
+        })
+    });
+}
+
+fn full_sample(c: &mut Criterion, name: &str, file: &str) {
+    let model = example(file);
+    let robot = model.robot();
+    let duration = model.cycle().duration;
+    let mut rng = Seeded(7);
+    let times: Vec<f64> = (0..STATES).map(|_| rng.uniform(0.0, duration)).collect();
+    let mut ws = Workspace::new(robot);
+    let mut strength = StrengthEnvelope::new(robot);
+    let mut k = 0;
+    c.bench_function(&format!("{name}/evaluate"), |b| {
+        b.iter(|| {
+            k = (k + 1) % STATES;
+            model.evaluate(&mut ws, times[k]);
+            black_box(&ws);
+        })
+    });
+    c.bench_function(&format!("{name}/full_sample"), |b| {
+        b.iter(|| {
+            k = (k + 1) % STATES;
+            model.evaluate(&mut ws, times[k]);
+            strength.update(&ws, k, times[k]);
+            black_box(&strength);
+        })
+    });
+}
+
+fn full(c: &mut Criterion) {
+    full_sample(c, "ur5", "ur5.toml");
+    full_sample(c, "rrrrt", "rrrrt.toml");
+}
+
+criterion_group!(benches, efforts, full);
+criterion_main!(benches);
