@@ -56,7 +56,7 @@ fn efforts(c: &mut Criterion) {
             (0..robot.dof())
                 .map(|_| {
                     [
-                        rng.uniform(-3.14, 3.14),
+                        rng.uniform(-std::f64::consts::PI, std::f64::consts::PI),
                         rng.uniform(-2.0, 2.0),
                         rng.uniform(-5.0, 5.0),
                     ]

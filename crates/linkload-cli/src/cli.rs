@@ -56,6 +56,201 @@ pub enum Command {
     ///
     /// Example: linkload limits examples/rrrrt.toml --min-safety 2 --max-deflection 5mm
     Limits(LimitsArgs),
+    /// Run the cycle for every combination of design parameters on a grid.
+    ///
+    /// Varies the payload mass, the speed of the cycle, one or more links'
+    /// section dimensions and materials, and writes one CSV row per
+    /// combination with the smallest safety factor, the largest equivalent
+    /// stress, the largest gripper error and the largest effort of each
+    /// joint, with where (link, s) and when (t) each occurs. Combinations run
+    /// in parallel; the results do not depend on the number of threads.
+    /// A LIST is either values separated by commas (`0,2.5,5`) or
+    /// `FIRST:LAST:COUNT`, COUNT evenly spaced values from FIRST to LAST.
+    ///
+    /// Example: linkload sweep examples/rrrrt.toml -o sweep.csv --payload 0:10:5 --section 2.h=60mm,80mm,100mm
+    Sweep(SweepArgs),
+}
+
+/// Arguments of `linkload sweep`.
+#[derive(Debug, clap::Args)]
+pub struct SweepArgs {
+    /// The model file (TOML).
+    pub model: PathBuf,
+    /// The CSV file to write (replaced only when the sweep succeeds).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: PathBuf,
+    /// Payload masses at the gripper, kg (0: none). The model's payload
+    /// keeps its place and its inertia scales with the mass; without one, a
+    /// point mass at the origin of the last frame.
+    #[arg(long, value_name = "LIST", value_parser = mass_list)]
+    pub payload: Option<Values>,
+    /// Speed factors k of the cycle (t → t/k): velocities scale by k,
+    /// accelerations by k².
+    #[arg(long, value_name = "LIST", value_parser = factor_list)]
+    pub speed: Option<Values>,
+    /// A section dimension of a link (`h`, `b`, `t` or `d`, as in the model
+    /// file), in metres or with a unit: `2.h=60mm,80mm` or `3.d=0.05:0.08:4`.
+    /// Repeat for more links or dimensions.
+    #[arg(long, value_name = "LINK.DIM=LIST", value_parser = section_axis)]
+    pub section: Vec<SectionAxis>,
+    /// Materials of a link: presets or names of the model's materials,
+    /// `2=steel_s355,aluminium_7075_t6`. Repeat for more links.
+    #[arg(long, value_name = "LINK=NAMES", value_parser = material_axis)]
+    pub material: Vec<MaterialAxis>,
+    /// Number of steps K of the cycle, instead of the file's.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
+    pub steps: Option<u64>,
+    /// Threads to run on (default: every core).
+    #[arg(long, short = 'j', value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1024))]
+    pub jobs: Option<u64>,
+}
+
+/// The values of one swept parameter, in the order given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values(pub Vec<f64>);
+
+/// A swept section dimension.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionAxis {
+    /// Link, from 1.
+    pub link: usize,
+    /// The dimension's key (`h`, `b`, `t`, `d`).
+    pub dimension: linkload::variant::Dimension,
+    /// Values, m.
+    pub values: Vec<f64>,
+}
+
+/// A swept material.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MaterialAxis {
+    /// Link, from 1.
+    pub link: usize,
+    /// Material names, in the order given.
+    pub names: Vec<String>,
+}
+
+/// Most values one swept parameter may take.
+pub const MAX_LEVELS: usize = 10_000;
+
+/// A LIST of numbers: `a,b,c` or `first:last:count`, each item read by
+/// `item`.
+fn list(text: &str, item: impl Fn(&str) -> Result<f64, String>) -> Result<Vec<f64>, String> {
+    let text = text.trim();
+    if text.is_empty() {
+        return Err("the list is empty".into());
+    }
+    let parts: Vec<&str> = text.split(':').collect();
+    let values = match parts.as_slice() {
+        [single] => single
+            .split(',')
+            .map(|v| item(v.trim()))
+            .collect::<Result<Vec<f64>, String>>()?,
+        [first, last, count] => {
+            let (first, last) = (item(first.trim())?, item(last.trim())?);
+            let count: usize = count
+                .trim()
+                .parse()
+                .map_err(|_| format!("`{count}` is not a count of values"))?;
+            if count == 0 || count > MAX_LEVELS {
+                return Err(format!("the count must be 1 to {MAX_LEVELS}, got {count}"));
+            }
+            if count == 1 {
+                if first != last {
+                    return Err(format!("one value cannot run from {first} to {last}"));
+                }
+                vec![first]
+            } else {
+                (0..count)
+                    .map(|k| {
+                        if k + 1 == count {
+                            last
+                        } else {
+                            first + (last - first) * k as f64 / (count - 1) as f64
+                        }
+                    })
+                    .collect()
+            }
+        }
+        _ => {
+            return Err(format!(
+                "`{text}` is not a list: give values separated by commas or FIRST:LAST:COUNT"
+            ));
+        }
+    };
+    if values.len() > MAX_LEVELS {
+        return Err(format!("at most {MAX_LEVELS} values, got {}", values.len()));
+    }
+    Ok(values)
+}
+
+fn mass_list(text: &str) -> Result<Values, String> {
+    list(text, |v| {
+        let x: f64 = v
+            .parse()
+            .map_err(|_| format!("`{v}` is not a mass in kg"))?;
+        if x.is_finite() && x >= 0.0 {
+            Ok(x)
+        } else {
+            Err(format!(
+                "a payload mass must be zero or positive and finite, got {v}"
+            ))
+        }
+    })
+    .map(Values)
+}
+
+fn factor_list(text: &str) -> Result<Values, String> {
+    list(text, |v| {
+        positive_number(v).map_err(|e| format!("speed factor {e}"))
+    })
+    .map(Values)
+}
+
+/// `LINK.` or `LINK=` prefix: the link number, from 1.
+fn link_number(text: &str, what: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("`{text}` is not a link number (from 1) in {what}")),
+    }
+}
+
+fn section_axis(text: &str) -> Result<SectionAxis, String> {
+    let form = "LINK.DIM=LIST, e.g. 2.h=60mm,80mm";
+    let (target, values) = text
+        .split_once('=')
+        .ok_or_else(|| format!("`{text}` is not {form}"))?;
+    let (link, dimension) = target
+        .split_once('.')
+        .ok_or_else(|| format!("`{target}` is not LINK.DIM in {form}"))?;
+    let link = link_number(link, form)?;
+    let dimension = linkload::variant::Dimension::from_key(dimension.trim())
+        .ok_or_else(|| format!("`{dimension}` is not a section dimension: use h, b, t or d"))?;
+    Ok(SectionAxis {
+        link,
+        dimension,
+        values: list(values, length)?,
+    })
+}
+
+fn material_axis(text: &str) -> Result<MaterialAxis, String> {
+    let form = "LINK=NAMES, e.g. 2=steel_s355,aluminium_6061_t6";
+    let (link, names) = text
+        .split_once('=')
+        .ok_or_else(|| format!("`{text}` is not {form}"))?;
+    let names: Vec<String> = names.split(',').map(|n| n.trim().to_owned()).collect();
+    if names.iter().any(String::is_empty) {
+        return Err(format!("an empty material name in `{text}`"));
+    }
+    if names.len() > MAX_LEVELS {
+        return Err(format!(
+            "at most {MAX_LEVELS} materials, got {}",
+            names.len()
+        ));
+    }
+    Ok(MaterialAxis {
+        link: link_number(link, form)?,
+        names,
+    })
 }
 
 /// Arguments of `linkload limits`.
@@ -100,6 +295,15 @@ pub struct RunArgs {
     /// The outputs are written all the same.
     #[arg(long, value_name = "D", value_parser = length)]
     pub max_deflection: Option<f64>,
+    /// Write only summary.json (and print the tables): no per-sample CSV
+    /// files and no report. Memory use does not grow with the number of
+    /// steps, for cycles of millions of steps.
+    #[arg(long, conflicts_with_all = ["open", "figures", "at_step"])]
+    pub summary_only: bool,
+    /// Threads to sample the cycle on (default: every core). The results
+    /// are the same, bit for bit, whatever the number.
+    #[arg(long, short = 'j', value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1024))]
+    pub jobs: Option<u64>,
     /// Report and figure options.
     #[command(flatten)]
     pub report: ReportArgs,

@@ -9,6 +9,7 @@ pub mod limits;
 pub mod output;
 pub mod report;
 pub mod run;
+pub mod sweep;
 
 /// Reads and checks a model file, with its diagnostic as the error.
 pub fn load(path: &std::path::Path) -> anyhow::Result<input::LoadedModel> {

@@ -20,6 +20,7 @@ fn main() -> ExitCode {
         Command::Check { model } => check(&model),
         Command::Run(args) => run::Config::new(args).and_then(|config| run::run(&config)),
         Command::Limits(args) => linkload_cli::limits::limits(&args),
+        Command::Sweep(args) => linkload_cli::sweep::sweep(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,16 +2,14 @@
 //! the summary, the report and the figures, all atomically.
 
 use crate::cli::{AxialPlaneArg, FigureFormat, RunArgs, ViewArg};
-use crate::output::csv::{
-    DeflectionWriter, InternalWriter, JointsWriter, KinematicsWriter, LoadsWriter,
-};
+use crate::output::csv::{SampleFiles, SampleRows};
 use crate::output::files::OutputDir;
-use crate::report::{Recording, figure, figures};
+use crate::report::{Recording, Snapshot, figure, figures};
 use crate::{load, output, report};
 
 use anyhow::Context as _;
 use linkload::scene::AxialPlane;
-use linkload::{Cycle, CycleError, LoadComponent, run_cycle};
+use linkload::{Cycle, CycleError, LoadComponent, run_cycle_parallel};
 use std::io::{self, Write as _};
 use std::path::PathBuf;
 
@@ -29,6 +27,8 @@ pub struct Config {
     figure_options: figure::Options,
     open: bool,
     figures: Option<(FigureFormat, Option<usize>, ViewArg)>,
+    summary_only: bool,
+    jobs: Option<usize>,
 }
 
 impl Config {
@@ -54,12 +54,14 @@ impl Config {
             duration: args.duration,
             min_safety: args.min_safety,
             max_deflection: args.max_deflection,
-            report: (!report.no_report).then_some(options),
+            report: (!report.no_report && !args.summary_only).then_some(options),
             figure_options: options,
             open: report.open,
             figures: report
                 .figures
                 .map(|format| (format, report.at_step, report.view)),
+            summary_only: args.summary_only,
+            jobs: args.jobs.map(to_usize).transpose()?,
         })
     }
 }
@@ -197,67 +199,64 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     let mut outputs = OutputDir::create(dir)
         .with_context(|| format!("cannot create the output directory {}", dir.display()))?;
     let in_dir = |name: &str| format!("cannot write {}", dir.join(name).display());
-    let mut kinematics = KinematicsWriter::new(
-        outputs
-            .file("kinematics.csv")
-            .with_context(|| in_dir("kinematics.csv"))?,
-    )?;
-    let mut loads = LoadsWriter::new(
-        outputs
-            .file("loads.csv")
-            .with_context(|| in_dir("loads.csv"))?,
-        cycle.sections,
-    )?;
-    let mut internal = InternalWriter::new(
-        outputs
-            .file("internal.csv")
-            .with_context(|| in_dir("internal.csv"))?,
-        robot,
-        cycle.sections,
-    )?;
-    let mut joints = JointsWriter::new(
-        outputs
-            .file("joints.csv")
-            .with_context(|| in_dir("joints.csv"))?,
-    )?;
-    let mut deflection = match linkload::deflection::stiffnesses(robot) {
-        Ok(_) => Some(DeflectionWriter::new(
-            outputs
-                .file("deflection.csv")
-                .with_context(|| in_dir("deflection.csv"))?,
-            outputs
-                .file("gripper.csv")
-                .with_context(|| in_dir("gripper.csv"))?,
-        )?),
-        Err(_) => None,
+    let mut files = if config.summary_only {
+        None
+    } else {
+        let mut file = |name: &str| outputs.file(name).with_context(|| in_dir(name));
+        let deflection = match linkload::deflection::stiffnesses(robot) {
+            Ok(_) => Some((file("deflection.csv")?, file("gripper.csv")?)),
+            Err(_) => None,
+        };
+        Some(SampleFiles::new(
+            file("kinematics.csv")?,
+            file("loads.csv")?,
+            file("internal.csv")?,
+            file("joints.csv")?,
+            deflection,
+        )?)
     };
     let keep = config.report.is_some() || config.figures.is_some();
     let mut recording = Recording::new(&model);
     if let Some((_, Some(step), _)) = config.figures {
         recording = recording.keeping(step);
     }
-    let summary = run_cycle(&model, |sample| -> io::Result<()> {
-        kinematics.write(sample)?;
-        loads.write(robot, sample)?;
-        internal.write(robot, sample)?;
-        joints.write(sample)?;
-        if let (Some(writer), Some(d)) = (deflection.as_mut(), sample.deflection) {
-            writer.write(sample, d)?;
-        }
-        if keep {
-            recording.record(sample);
-        }
-        Ok(())
-    })
-    .map_err(|e| cycle_error(e, &config.model))?;
-    kinematics.finish()?.flush()?;
-    loads.finish()?.flush()?;
-    internal.finish()?.flush()?;
-    joints.finish()?.flush()?;
-    if let Some(writer) = deflection {
-        let (mut a, mut b) = writer.finish()?;
-        a.flush()?;
-        b.flush()?;
+    let plan = recording.plan();
+    let with_rows = files.is_some();
+    let with_deflection = files.as_ref().is_some_and(SampleFiles::has_deflection);
+    let block = block_len(robot.dof(), cycle.sections, with_rows);
+    let summary = thread_pool(config.jobs)?
+        .install(|| {
+            run_cycle_parallel(
+                &model,
+                block,
+                || Block {
+                    rows: with_rows
+                        .then(|| SampleRows::new(robot, cycle.sections, with_deflection)),
+                    snapshots: Vec::new(),
+                },
+                |block, sample| -> io::Result<()> {
+                    if let Some(rows) = &mut block.rows {
+                        rows.write(robot, sample)?;
+                    }
+                    if keep && plan.keeps(sample.step) {
+                        block.snapshots.push(Snapshot::of(sample));
+                    }
+                    Ok(())
+                },
+                |block| {
+                    if let (Some(files), Some(rows)) = (&mut files, block.rows) {
+                        files.append(rows)?;
+                    }
+                    for snapshot in block.snapshots {
+                        recording.push(snapshot);
+                    }
+                    Ok(())
+                },
+            )
+        })
+        .map_err(|e| cycle_error(e, &config.model))?;
+    if let Some(files) = files {
+        files.finish().context("writing the per-sample files")?;
     }
     let mut json = outputs
         .file("summary.json")
@@ -357,6 +356,35 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
             Err(first.into())
         }
     }
+}
+
+/// What one block of consecutive samples leaves for the main thread: its
+/// CSV rows and the snapshots the report keeps.
+struct Block {
+    rows: Option<SampleRows>,
+    snapshots: Vec<Snapshot>,
+}
+
+/// Positions per block: about 4 MiB of CSV rows when the per-sample files
+/// are written, so that the blocks in flight stay small; larger blocks
+/// when nothing is written per sample.
+fn block_len(links: usize, sections: usize, with_rows: bool) -> usize {
+    if !with_rows {
+        return 8192;
+    }
+    // kinematics, joints, gripper and deflection rows, then loads and
+    // internal forces at every section; about 250 bytes a row.
+    let rows_per_sample = links * (3 + 2 * sections) + 1;
+    ((4 << 20) / (rows_per_sample * 250)).clamp(1, 8192)
+}
+
+/// A pool of `jobs` threads (default: one per core).
+pub fn thread_pool(jobs: Option<usize>) -> anyhow::Result<rayon::ThreadPool> {
+    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .with_context(|| format!("cannot start {jobs} threads"))
 }
 
 /// The step at which the largest distributed force of the cycle (in

@@ -1,7 +1,7 @@
 //! The working cycle: a robot with a motion law per joint, sampled at
 //! `t_k = k·T/K`, and the driver that evaluates every sample.
 
-use crate::deflection::{ArmDeflection, arm_deflection, stiffnesses};
+use crate::deflection::{ArmDeflection, SectionStiffness, arm_deflection, stiffnesses};
 use crate::envelope::LoadEnvelope;
 use crate::error::{ModelError, positive};
 use crate::internal::internal_forces;
@@ -222,6 +222,31 @@ pub struct GripperEnvelope {
     pub orientation: (f64, usize, f64),
 }
 
+impl GripperEnvelope {
+    /// Takes in the gripper error of one sample at step `step`, instant `t` (s).
+    pub fn update(&mut self, deflection: &ArmDeflection, step: usize, t: f64) {
+        let p = deflection.gripper_displacement.norm();
+        let r = deflection.gripper_rotation.norm();
+        if p > self.position.0 {
+            self.position = (p, step, t);
+        }
+        if r > self.orientation.0 {
+            self.orientation = (r, step, t);
+        }
+    }
+
+    /// Takes in the envelope of a later part of the same cycle (ties keep
+    /// the earlier step).
+    pub fn merge(&mut self, later: &GripperEnvelope) {
+        if later.position.0 > self.position.0 {
+            self.position = later.position;
+        }
+        if later.orientation.0 > self.orientation.0 {
+            self.orientation = later.orientation;
+        }
+    }
+}
+
 /// What a whole cycle leaves besides its per-sample data.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CycleSummary {
@@ -310,20 +335,125 @@ pub fn first_non_finite(ws: &Workspace) -> Option<usize> {
 /// cycle stops there.
 pub fn run_cycle<E>(
     model: &Model,
-    mut on_sample: impl FnMut(&Sample<'_>) -> Result<(), E>,
+    on_sample: impl FnMut(&Sample<'_>) -> Result<(), E>,
 ) -> Result<CycleSummary, CycleError<E>> {
+    let stiffness = stiffnesses(&model.robot);
+    let part = run_part(model, 0..model.cycle.positions(), &stiffness, on_sample)?;
+    Ok(part.into_summary(model, stiffness.map(|_| ())))
+}
+
+/// Evaluates every position k = 0..=K on the threads of the current rayon
+/// pool, with results identical to [`run_cycle`]'s, bit for bit, whatever
+/// the number of threads.
+///
+/// The positions are cut into blocks of `block` consecutive ones (the last
+/// may be shorter). Each block is evaluated on one thread: `new_block`
+/// makes its buffer, `on_sample` fills it with each of the block's samples
+/// in order, and its extremes are kept apart. Blocks are then handed to
+/// `on_block` and their extremes merged strictly in block order, a few
+/// blocks per thread at a time, so memory stays bounded by the blocks in
+/// flight and every tie resolves to the earliest step, as in the serial run.
+/// Run it inside `rayon::ThreadPool::install` to choose the threads.
+///
+/// # Errors
+/// As [`run_cycle`]: the error of the earliest failing position (from
+/// `on_sample`, or [`CycleError::NotFinite`]), or the first error
+/// `on_block` returns. Blocks after a failing one are not handed over.
+pub fn run_cycle_parallel<B, E>(
+    model: &Model,
+    block: usize,
+    new_block: impl Fn() -> B + Sync,
+    on_sample: impl Fn(&mut B, &Sample<'_>) -> Result<(), E> + Sync,
+    mut on_block: impl FnMut(B) -> Result<(), E>,
+) -> Result<CycleSummary, CycleError<E>>
+where
+    B: Send,
+    E: Send,
+{
+    use rayon::prelude::*;
+    let stiffness = stiffnesses(&model.robot);
+    let positions = model.cycle.positions();
+    let block = block.max(1);
+    let blocks = positions.div_ceil(block);
+    // Enough blocks in flight to keep every thread busy while the slowest
+    // finishes, few enough to bound the buffered output.
+    let window = 2 * rayon::current_num_threads().max(1);
+    let mut total = Part::new(&model.robot);
+    for first in (0..blocks).step_by(window) {
+        let last = (first + window).min(blocks);
+        let done: Vec<Result<(Part, B), CycleError<E>>> = (first..last)
+            .into_par_iter()
+            .map(|b| {
+                let range = b * block..((b + 1) * block).min(positions);
+                let mut buffer = new_block();
+                let part = run_part(model, range, &stiffness, |sample| {
+                    on_sample(&mut buffer, sample)
+                })?;
+                Ok((part, buffer))
+            })
+            .collect();
+        for result in done {
+            let (part, buffer) = result?;
+            total.merge(part);
+            on_block(buffer).map_err(CycleError::Sample)?;
+        }
+    }
+    Ok(total.into_summary(model, stiffness.map(|_| ())))
+}
+
+/// The extremes of a run of consecutive positions.
+struct Part {
+    envelope: LoadEnvelope,
+    strength: StrengthEnvelope,
+    gripper: GripperEnvelope,
+    limits: LimitMonitor,
+}
+
+impl Part {
+    fn new(robot: &Robot) -> Part {
+        Part {
+            envelope: LoadEnvelope::new(robot.dof()),
+            strength: StrengthEnvelope::new(robot),
+            gripper: GripperEnvelope {
+                position: (f64::NEG_INFINITY, 0, 0.0),
+                orientation: (f64::NEG_INFINITY, 0, 0.0),
+            },
+            limits: LimitMonitor::new(robot),
+        }
+    }
+
+    /// Takes in the extremes of the positions that follow this part's.
+    fn merge(&mut self, later: Part) {
+        self.envelope.merge(&later.envelope);
+        self.strength.merge(&later.strength);
+        self.gripper.merge(&later.gripper);
+        self.limits.merge(later.limits);
+    }
+
+    fn into_summary(self, model: &Model, stiffness: Result<(), usize>) -> CycleSummary {
+        let mut warnings = model.warnings.clone();
+        warnings.extend(self.limits.into_warnings(&model.robot));
+        CycleSummary {
+            envelope: self.envelope,
+            strength: self.strength,
+            gripper: stiffness.map(|()| self.gripper),
+            warnings,
+        }
+    }
+}
+
+/// Evaluates the positions `range` in order into a fresh workspace.
+fn run_part<E>(
+    model: &Model,
+    range: std::ops::Range<usize>,
+    stiffness: &Result<Vec<SectionStiffness>, usize>,
+    mut on_sample: impl FnMut(&Sample<'_>) -> Result<(), E>,
+) -> Result<Part, CycleError<E>> {
     let robot = &model.robot;
     let mut ws = Workspace::new(robot);
-    let mut envelope = LoadEnvelope::new(robot.dof());
-    let mut strength = StrengthEnvelope::new(robot);
-    let stiffness = stiffnesses(robot);
+    let mut part = Part::new(robot);
     let mut deflection = ArmDeflection::default();
-    let mut gripper = GripperEnvelope {
-        position: (f64::NEG_INFINITY, 0, 0.0),
-        orientation: (f64::NEG_INFINITY, 0, 0.0),
-    };
-    let mut limits = LimitMonitor::new(robot);
-    for step in 0..model.cycle.positions() {
+    for step in range {
         let t = model.cycle.time(step);
         model.evaluate(&mut ws, t);
         if let Some(i) = first_non_finite(&ws) {
@@ -333,19 +463,13 @@ pub fn run_cycle<E>(
                 link: i + 1,
             });
         }
-        envelope.update(robot, &ws.loads, model.cycle.sections, step, t);
-        strength.update(&ws, step, t);
-        limits.update(robot, &ws, t);
-        if let Ok(stiffness) = &stiffness {
+        part.envelope
+            .update(robot, &ws.loads, model.cycle.sections, step, t);
+        part.strength.update(&ws, step, t);
+        part.limits.update(robot, &ws, t);
+        if let Ok(stiffness) = stiffness {
             arm_deflection(robot, &ws, stiffness, &mut deflection);
-            let p = deflection.gripper_displacement.norm();
-            let r = deflection.gripper_rotation.norm();
-            if p > gripper.position.0 {
-                gripper.position = (p, step, t);
-            }
-            if r > gripper.orientation.0 {
-                gripper.orientation = (r, step, t);
-            }
+            part.gripper.update(&deflection, step, t);
         }
         on_sample(&Sample {
             step,
@@ -355,14 +479,7 @@ pub fn run_cycle<E>(
         })
         .map_err(CycleError::Sample)?;
     }
-    let mut warnings = model.warnings.clone();
-    warnings.extend(limits.into_warnings(robot));
-    Ok(CycleSummary {
-        envelope,
-        strength,
-        gripper: stiffness.map(|_| gripper),
-        warnings,
-    })
+    Ok(part)
 }
 
 /// How far a joint went past one of its limits, at its worst.
@@ -409,6 +526,20 @@ impl LimitMonitor {
             }
             if let Some(a) = limits.qdd {
                 check(2, state.qdd, a, state.qdd.abs() - a);
+            }
+        }
+    }
+
+    /// Takes in the passes of a later part of the cycle (ties keep the
+    /// earlier one).
+    fn merge(&mut self, later: LimitMonitor) {
+        for (slots, later) in self.worst.iter_mut().zip(later.worst) {
+            for (slot, pass) in slots.iter_mut().zip(later) {
+                if let Some(p) = pass
+                    && slot.is_none_or(|w| p.past > w.past)
+                {
+                    *slot = Some(p);
+                }
             }
         }
     }

@@ -123,6 +123,15 @@ impl Range {
         }
     }
 
+    fn merge(&mut self, later: &Range) {
+        if later.min.value < self.min.value {
+            self.min = later.min;
+        }
+        if later.max.value > self.max.value {
+            self.max = later.max;
+        }
+    }
+
     fn offer(&mut self, candidate: Extreme) {
         // Strict comparisons keep the earliest occurrence of a tie.
         if candidate.value < self.min.value {
@@ -183,6 +192,25 @@ impl LoadEnvelope {
                         s,
                     });
                 }
+            }
+        }
+    }
+
+    /// Takes in the envelope of a later part of the same cycle: each extreme
+    /// is replaced only by a strictly larger (or smaller) one, so ties keep
+    /// the earlier step, as when the samples are taken in one run.
+    ///
+    /// # Panics
+    /// If `later` covers another number of links.
+    pub fn merge(&mut self, later: &LoadEnvelope) {
+        assert_eq!(
+            self.ranges.len(),
+            later.ranges.len(),
+            "envelopes of different arms"
+        );
+        for (ranges, later) in self.ranges.iter_mut().zip(&later.ranges) {
+            for (range, later) in ranges.iter_mut().zip(later) {
+                range.merge(later);
             }
         }
     }

@@ -15,6 +15,7 @@ mod poly;
 pub mod scene;
 pub mod strength;
 pub mod stress;
+pub mod variant;
 
 /// A 3-vector of f64 (positions in m, velocities, forces, …; the unit is
 /// given where it is used).
@@ -22,7 +23,9 @@ pub type Vec3 = nalgebra::Vector3<f64>;
 /// A 3×3 matrix of f64 (rotations, inertia tensors).
 pub type Mat3 = nalgebra::Matrix3<f64>;
 
-pub use cycle::{Cycle, CycleError, CycleSummary, GripperEnvelope, Model, Sample, run_cycle};
+pub use cycle::{
+    Cycle, CycleError, CycleSummary, GripperEnvelope, Model, Sample, run_cycle, run_cycle_parallel,
+};
 pub use envelope::{Extreme, LoadComponent, LoadEnvelope, Range};
 pub use error::ModelError;
 pub use kinematics::{FrameState, Workspace, forward_kinematics, kinematics};

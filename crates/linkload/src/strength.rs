@@ -44,6 +44,11 @@ impl PeakRange {
         }
     }
 
+    fn merge(&mut self, later: &PeakRange) {
+        self.offer_min(later.min);
+        self.offer_max(later.max);
+    }
+
     fn offer_min(&mut self, p: Peak) {
         if p.value < self.min.value {
             self.min = p;
@@ -169,6 +174,32 @@ impl StrengthEnvelope {
             };
             range.offer_min(p);
             range.offer_max(p);
+        }
+    }
+
+    /// Takes in the envelope of a later part of the same cycle: each peak is
+    /// replaced only by a strictly worse one, so ties keep the earlier step,
+    /// as when the samples are taken in one run.
+    ///
+    /// # Panics
+    /// If `later` is the envelope of another arm.
+    pub fn merge(&mut self, later: &StrengthEnvelope) {
+        assert_eq!(
+            self.links.len(),
+            later.links.len(),
+            "envelopes of different arms"
+        );
+        for (link, later) in self.links.iter_mut().zip(&later.links) {
+            for (range, later) in link.internal.iter_mut().zip(&later.internal) {
+                range.merge(later);
+            }
+            if later.sigma_eq.value > link.sigma_eq.value {
+                link.sigma_eq = later.sigma_eq;
+                link.safety = later.safety;
+            }
+        }
+        for (range, later) in self.efforts.iter_mut().zip(&later.efforts) {
+            range.merge(later);
         }
     }
 

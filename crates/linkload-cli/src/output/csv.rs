@@ -51,11 +51,118 @@ pub struct LoadsWriter<W: io::Write> {
     sections: usize,
 }
 
-fn writer<W: io::Write>(mut inner: W, header: &str) -> io::Result<::csv::Writer<W>> {
-    writeln!(inner, "{header}")?;
-    Ok(::csv::WriterBuilder::new()
+/// A CSV writer of rows only: [`SampleFiles::new`] writes the headers.
+fn writer<W: io::Write>(inner: W) -> ::csv::Writer<W> {
+    ::csv::WriterBuilder::new()
         .has_headers(false)
-        .from_writer(inner))
+        .from_writer(inner)
+}
+
+/// Every per-sample file of a run: `kinematics.csv`, `loads.csv`,
+/// `internal.csv`, `joints.csv`, and `deflection.csv` with `gripper.csv`
+/// when the deflections are known. Rows arrive as [`SampleRows`] blocks,
+/// formatted elsewhere (on other threads), and are appended in order.
+pub struct SampleFiles<W: io::Write> {
+    kinematics: W,
+    loads: W,
+    internal: W,
+    joints: W,
+    deflection: Option<(W, W)>,
+}
+
+impl<W: io::Write> SampleFiles<W> {
+    /// Writes each file's header.
+    pub fn new(
+        mut kinematics: W,
+        mut loads: W,
+        mut internal: W,
+        mut joints: W,
+        mut deflection: Option<(W, W)>,
+    ) -> io::Result<Self> {
+        writeln!(kinematics, "{KINEMATICS_HEADER}")?;
+        writeln!(loads, "{LOADS_HEADER}")?;
+        writeln!(internal, "{INTERNAL_HEADER}")?;
+        writeln!(joints, "{JOINTS_HEADER}")?;
+        if let Some((links, gripper)) = &mut deflection {
+            writeln!(links, "{DEFLECTION_HEADER}")?;
+            writeln!(gripper, "{GRIPPER_HEADER}")?;
+        }
+        Ok(SampleFiles {
+            kinematics,
+            loads,
+            internal,
+            joints,
+            deflection,
+        })
+    }
+
+    /// Whether the deflection files are written.
+    pub fn has_deflection(&self) -> bool {
+        self.deflection.is_some()
+    }
+
+    /// Appends the rows of the samples that follow the last block's.
+    pub fn append(&mut self, rows: SampleRows) -> io::Result<()> {
+        self.kinematics.write_all(&rows.kinematics.finish()?)?;
+        self.loads.write_all(&rows.loads.finish()?)?;
+        self.internal.write_all(&rows.internal.finish()?)?;
+        self.joints.write_all(&rows.joints.finish()?)?;
+        if let (Some((links, gripper)), Some(block)) = (&mut self.deflection, rows.deflection) {
+            let (a, b) = block.finish()?;
+            links.write_all(&a)?;
+            gripper.write_all(&b)?;
+        }
+        Ok(())
+    }
+
+    /// Flushes every file.
+    pub fn finish(mut self) -> io::Result<()> {
+        self.kinematics.flush()?;
+        self.loads.flush()?;
+        self.internal.flush()?;
+        self.joints.flush()?;
+        if let Some((links, gripper)) = &mut self.deflection {
+            links.flush()?;
+            gripper.flush()?;
+        }
+        Ok(())
+    }
+}
+
+/// The rows of consecutive samples for every per-sample file, formatted in
+/// memory, to be appended with [`SampleFiles::append`].
+pub struct SampleRows {
+    kinematics: KinematicsWriter<Vec<u8>>,
+    loads: LoadsWriter<Vec<u8>>,
+    internal: InternalWriter<Vec<u8>>,
+    joints: JointsWriter<Vec<u8>>,
+    deflection: Option<DeflectionWriter<Vec<u8>>>,
+}
+
+impl SampleRows {
+    /// Empty rows for `robot` with `sections` sections per link; with the
+    /// deflection files when `deflection`.
+    pub fn new(robot: &Robot, sections: usize, deflection: bool) -> SampleRows {
+        SampleRows {
+            kinematics: KinematicsWriter::new(Vec::new()),
+            loads: LoadsWriter::new(Vec::new(), sections),
+            internal: InternalWriter::new(Vec::new(), robot, sections),
+            joints: JointsWriter::new(Vec::new()),
+            deflection: deflection.then(|| DeflectionWriter::new(Vec::new(), Vec::new())),
+        }
+    }
+
+    /// Formats the rows of one sample.
+    pub fn write(&mut self, robot: &Robot, sample: &Sample<'_>) -> io::Result<()> {
+        self.kinematics.write(sample)?;
+        self.loads.write(robot, sample)?;
+        self.internal.write(robot, sample)?;
+        self.joints.write(sample)?;
+        if let (Some(writer), Some(d)) = (&mut self.deflection, sample.deflection) {
+            writer.write(sample, d)?;
+        }
+        Ok(())
+    }
 }
 
 fn csv_error(e: ::csv::Error) -> io::Error {
@@ -66,11 +173,9 @@ fn csv_error(e: ::csv::Error) -> io::Error {
 }
 
 impl<W: io::Write> KinematicsWriter<W> {
-    /// Writes the header to `inner`.
-    pub fn new(inner: W) -> io::Result<Self> {
-        Ok(KinematicsWriter {
-            out: writer(inner, KINEMATICS_HEADER)?,
-        })
+    /// Rows (no header) to `inner`.
+    pub fn new(inner: W) -> Self {
+        KinematicsWriter { out: writer(inner) }
     }
 
     /// Writes the rows of one sample.
@@ -114,12 +219,12 @@ impl<W: io::Write> KinematicsWriter<W> {
 }
 
 impl<W: io::Write> LoadsWriter<W> {
-    /// Writes the header to `inner`; `sections` per link.
-    pub fn new(inner: W, sections: usize) -> io::Result<Self> {
-        Ok(LoadsWriter {
-            out: writer(inner, LOADS_HEADER)?,
+    /// Rows (no header) to `inner`; `sections` per link.
+    pub fn new(inner: W, sections: usize) -> Self {
+        LoadsWriter {
+            out: writer(inner),
             sections,
-        })
+        }
     }
 
     /// Writes the rows of one sample.
@@ -202,10 +307,10 @@ pub struct InternalWriter<W: io::Write> {
 }
 
 impl<W: io::Write> InternalWriter<W> {
-    /// Writes the header to `inner`; `sections` per link of `robot`.
-    pub fn new(inner: W, robot: &Robot, sections: usize) -> io::Result<Self> {
-        Ok(InternalWriter {
-            out: writer(inner, INTERNAL_HEADER)?,
+    /// Rows (no header) to `inner`; `sections` per link of `robot`.
+    pub fn new(inner: W, robot: &Robot, sections: usize) -> Self {
+        InternalWriter {
+            out: writer(inner),
             sections,
             properties: robot
                 .links()
@@ -217,7 +322,7 @@ impl<W: io::Write> InternalWriter<W> {
                 .iter()
                 .map(|l| l.body.material.yield_strength)
                 .collect(),
-        })
+        }
     }
 
     /// Writes the rows of one sample.
@@ -265,11 +370,9 @@ pub struct JointsWriter<W: io::Write> {
 }
 
 impl<W: io::Write> JointsWriter<W> {
-    /// Writes the header to `inner`.
-    pub fn new(inner: W) -> io::Result<Self> {
-        Ok(JointsWriter {
-            out: writer(inner, JOINTS_HEADER)?,
-        })
+    /// Rows (no header) to `inner`.
+    pub fn new(inner: W) -> Self {
+        JointsWriter { out: writer(inner) }
     }
 
     /// Writes the rows of one sample.
@@ -331,12 +434,12 @@ pub struct DeflectionWriter<W: io::Write> {
 }
 
 impl<W: io::Write> DeflectionWriter<W> {
-    /// Writes the headers.
-    pub fn new(links: W, gripper: W) -> io::Result<Self> {
-        Ok(DeflectionWriter {
-            links: writer(links, DEFLECTION_HEADER)?,
-            gripper: writer(gripper, GRIPPER_HEADER)?,
-        })
+    /// Rows (no headers) to `links` and `gripper`.
+    pub fn new(links: W, gripper: W) -> Self {
+        DeflectionWriter {
+            links: writer(links),
+            gripper: writer(gripper),
+        }
     }
 
     /// Writes the rows of one sample.

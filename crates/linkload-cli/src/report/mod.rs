@@ -41,6 +41,38 @@ pub struct Snapshot {
     pub reactions: Vec<JointReaction>,
 }
 
+impl Snapshot {
+    /// A copy of what the report needs from `sample`.
+    pub fn of(sample: &Sample<'_>) -> Snapshot {
+        let ws = sample.workspace;
+        Snapshot {
+            step: sample.step,
+            t: sample.t,
+            joints: ws.joints.clone(),
+            frames: ws.frames.clone(),
+            loads: ws.loads.clone(),
+            internal: ws.internal.links.clone(),
+            reactions: ws.internal.joints.clone(),
+        }
+    }
+}
+
+/// The steps a [`Recording`] keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RecordingPlan {
+    stride: usize,
+    last_step: usize,
+    keep_step: Option<usize>,
+}
+
+impl RecordingPlan {
+    /// Whether step `step` is kept: every `stride`-th, the last, and the
+    /// figures' step.
+    pub fn keeps(&self, step: usize) -> bool {
+        step.is_multiple_of(self.stride) || step == self.last_step || Some(step) == self.keep_step
+    }
+}
+
 /// The positions the report shows, kept while the cycle runs.
 #[derive(Debug, Clone, Default)]
 pub struct Recording {
@@ -78,21 +110,26 @@ impl Recording {
 
     /// Keeps `sample` if it falls on the stride (the last step always does).
     pub fn record(&mut self, sample: &Sample<'_>) {
-        if sample.step.is_multiple_of(self.stride)
-            || sample.step == self.last_step
-            || Some(sample.step) == self.keep_step
-        {
-            let ws = sample.workspace;
-            self.snapshots.push(Snapshot {
-                step: sample.step,
-                t: sample.t,
-                joints: ws.joints.clone(),
-                frames: ws.frames.clone(),
-                loads: ws.loads.clone(),
-                internal: ws.internal.links.clone(),
-                reactions: ws.internal.joints.clone(),
-            });
+        if self.plan().keeps(sample.step) {
+            self.push(Snapshot::of(sample));
         }
+    }
+
+    /// Which steps this recording keeps, as a small value that threads can
+    /// share while the recording itself waits for their snapshots.
+    pub fn plan(&self) -> RecordingPlan {
+        RecordingPlan {
+            stride: self.stride,
+            last_step: self.last_step,
+            keep_step: self.keep_step,
+        }
+    }
+
+    /// Adds a snapshot taken by [`Snapshot::of`] for a step the plan keeps;
+    /// snapshots must come in step order.
+    pub fn push(&mut self, snapshot: Snapshot) {
+        debug_assert!(self.snapshots.last().is_none_or(|s| s.step < snapshot.step));
+        self.snapshots.push(snapshot);
     }
 
     /// Every how many steps the recording kept a position.
