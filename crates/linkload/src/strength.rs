@@ -248,13 +248,16 @@ pub fn stresses_at(
     )
 }
 
-/// Relative gap at which the search for the largest σ_eq along a link
-/// stops: the value [`worst_stress`] returns is proved to be within this
-/// fraction of the exact maximum.
+/// Relative margin within which the bound of an interval counts as proof
+/// that σ_eq there does not exceed the best value found (round-off in σ_eq
+/// is about 1e-16 relative).
 pub const STRESS_TOLERANCE: f64 = 1e-13;
 
-/// The largest equivalent stress along a link (Pa) and where (m), within
-/// [`STRESS_TOLERANCE`] of the exact maximum.
+/// Uniform points scanned in an interval the bound does not settle, before
+/// its golden-section refinement.
+const STRESS_SCAN: usize = 8;
+
+/// The largest equivalent stress along a link (Pa) and where (m).
 ///
 /// σ_eq(s) combines absolute values and square roots of the internal
 /// forces, so it is not a polynomial, but it is increasing in the magnitude
@@ -262,11 +265,19 @@ pub const STRESS_TOLERANCE: f64 = 1e-13;
 /// points of all six internal forces; between two cuts every force is
 /// monotone, so the largest magnitude of each over the interval is at one of
 /// its ends, and σ_eq of those six magnitudes bounds σ_eq on the interval.
-/// Intervals whose bound cannot beat the best value found are dropped; the
-/// others are halved (branch and bound) until the bound is within the
-/// tolerance. In the common case, where the forces peak together (at the
-/// root of the link, say), no interval needs halving and the result is the
-/// exact value at a cut. Ties keep the smallest s. Allocates nothing.
+///
+/// - When the bound of every interval is within [`STRESS_TOLERANCE`] of the
+///   best value at a cut, that value is the maximum, proved. This is the
+///   common case: the forces peak together (at the root of the link, say).
+/// - An interval whose bound exceeds it holds forces that peak at different
+///   places, and possibly a maximum inside. It is scanned at
+///   [`STRESS_SCAN`] points and the best of them refined by golden-section
+///   search to 1e-12 of the piece's length. Near a smooth maximum σ_eq
+///   departs from its peak quadratically, so the value is then exact to
+///   round-off; the search assumes σ_eq has one peak between two scanned
+///   points.
+///
+/// Ties keep the smallest s. Allocates nothing.
 pub fn worst_stress(
     section: &SectionProperties,
     internal: &crate::internal::LinkInternal,
@@ -383,9 +394,9 @@ impl<'a> Cuts<'a> {
     }
 }
 
-/// Branch and bound between two probes of `piece` across which every force
-/// is monotone: halves the interval while its bound exceeds `best` by more
-/// than [`STRESS_TOLERANCE`], lower half first.
+/// Raises `best` to the largest σ_eq between two probes of `piece` across
+/// which every force is monotone, unless their bound shows it cannot be
+/// larger (see [`worst_stress`]).
 fn refine(
     section: &SectionProperties,
     piece: &crate::internal::Piece,
@@ -396,12 +407,37 @@ fn refine(
     if lo.bound(hi, section) <= best.0 * (1.0 + STRESS_TOLERANCE) {
         return;
     }
-    let mid = 0.5 * (lo.s + hi.s);
-    if mid <= lo.s || mid >= hi.s {
-        return; // no f64 between the two
+    let (a, b) = (lo.s, hi.s);
+    let h = (b - a) / STRESS_SCAN as f64;
+    let mut local = if lo.sigma_eq >= hi.sigma_eq { *lo } else { *hi };
+    for k in 1..STRESS_SCAN {
+        let probe = Probe::at(section, piece, a + h * k as f64);
+        if probe.sigma_eq > local.sigma_eq {
+            local = probe;
+        }
     }
-    let probe = Probe::at(section, piece, mid);
-    probe.offer(best);
-    refine(section, piece, lo, &probe, best);
-    refine(section, piece, &probe, hi, best);
+    // Golden-section search on the bracket around the best scanned point.
+    let (mut x0, mut x1) = ((local.s - h).max(a), (local.s + h).min(b));
+    let tolerance = 1e-12 * (piece.s1 - piece.s0);
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let sigma = |s: f64| Probe::at(section, piece, s);
+    let mut left = sigma(x1 - ratio * (x1 - x0));
+    let mut right = sigma(x0 + ratio * (x1 - x0));
+    while x1 - x0 > tolerance {
+        if left.sigma_eq >= right.sigma_eq {
+            x1 = right.s;
+            right = left;
+            left = sigma(x1 - ratio * (x1 - x0));
+        } else {
+            x0 = left.s;
+            left = right;
+            right = sigma(x0 + ratio * (x1 - x0));
+        }
+        if left.s >= right.s {
+            break; // the bracket is down to round-off
+        }
+    }
+    for probe in [local, left, right] {
+        probe.offer(best);
+    }
 }
