@@ -1,78 +1,17 @@
 //! The `linkload` binary as a user sees it: exit codes, what it prints and
 //! the files it writes. Each test runs the built binary in a fresh directory.
 
+mod common;
+
+use common::{TempDir, linkload, read_csv, text, workspace_root};
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// A fresh directory under the system's temporary one, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> TempDir {
-        static COUNT: AtomicUsize = AtomicUsize::new(0);
-        let n = COUNT.fetch_add(1, Ordering::Relaxed);
-        let dir =
-            std::env::temp_dir().join(format!("linkload-cli-{tag}-{}-{n}", std::process::id()));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).expect("temp dir");
-        TempDir(dir)
-    }
-
-    fn path(&self) -> &Path {
-        &self.0
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
-    }
-}
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .canonicalize()
-        .expect("workspace root")
-}
-
-fn linkload(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_linkload"))
-        .args(args)
-        .current_dir(workspace_root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
 
 fn rrrrt() -> String {
     workspace_root()
         .join("examples/rrrrt.toml")
         .display()
         .to_string()
-}
-
-/// Parses a CSV file written by linkload into its header and numeric rows.
-fn read_csv(path: &Path) -> (String, Vec<Vec<f64>>) {
-    let content = fs::read_to_string(path).expect("csv exists");
-    let mut lines = content.lines();
-    let header = lines.next().expect("header").to_owned();
-    let rows = lines
-        .map(|l| {
-            l.split(',')
-                .map(|f| {
-                    f.parse::<f64>()
-                        .unwrap_or_else(|_| panic!("`{f}` is a number"))
-                })
-                .collect()
-        })
-        .collect();
-    (header, rows)
 }
 
 #[test]

@@ -8,65 +8,12 @@
 
 use linkload::dynamics::{JointWrench, RigidBody, inverse_dynamics, joint_reactions};
 use linkload::{Robot, Workspace};
+mod common;
+
+use common::{TempDir, example, linkload, number, read_csv, read_summary, text, workspace_root};
 use std::fs;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// A fresh directory under the system's temporary one, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> TempDir {
-        static COUNT: AtomicUsize = AtomicUsize::new(0);
-        let n = COUNT.fetch_add(1, Ordering::Relaxed);
-        let dir = std::env::temp_dir().join(format!(
-            "linkload-strength-{tag}-{}-{n}",
-            std::process::id()
-        ));
-        let _ = fs::remove_dir_all(&dir);
-        fs::create_dir_all(&dir).expect("temp dir");
-        TempDir(dir)
-    }
-
-    fn path(&self) -> &Path {
-        &self.0
-    }
-
-    /// `out` inside the directory, as a string for the command line.
-    fn out(&self) -> String {
-        self.0.join("out").to_str().expect("utf-8 path").to_owned()
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
-    }
-}
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .canonicalize()
-        .expect("workspace root")
-}
-
-fn linkload(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_linkload"))
-        .args(args)
-        .current_dir(workspace_root())
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn example(name: &str) -> PathBuf {
-    workspace_root().join("examples").join(name)
-}
+use std::path::Path;
+use std::process::Output;
 
 /// Runs `linkload run MODEL -o DIR --no-report EXTRA…` and insists on `code`.
 fn run(model: &Path, dir: &str, extra: &[&str], code: i32) -> Output {
@@ -82,35 +29,6 @@ fn run(model: &Path, dir: &str, extra: &[&str], code: i32) -> Output {
         text(&out.stderr)
     );
     out
-}
-
-/// Parses a CSV file written by linkload into its header and numeric rows
-/// (`inf` is a number: Rust parses it as infinity).
-fn read_csv(path: &Path) -> (String, Vec<Vec<f64>>) {
-    let content = fs::read_to_string(path).expect("csv exists");
-    let mut lines = content.lines();
-    let header = lines.next().expect("header").to_owned();
-    let rows = lines
-        .map(|l| {
-            l.split(',')
-                .map(|f| {
-                    f.parse::<f64>()
-                        .unwrap_or_else(|_| panic!("`{f}` is a number"))
-                })
-                .collect()
-        })
-        .collect();
-    (header, rows)
-}
-
-fn read_summary(dir: &Path) -> serde_json::Value {
-    serde_json::from_str(&fs::read_to_string(dir.join("summary.json")).expect("summary"))
-        .expect("valid JSON")
-}
-
-fn number(v: &serde_json::Value) -> f64 {
-    v.as_f64()
-        .unwrap_or_else(|| panic!("`{v}` is not a number"))
 }
 
 const INTERNAL_HEADER: &str = "step,t,link,section,s,n,qv,qw,t_u,mv,mw,sigma,tau,sigma_eq,safety";
