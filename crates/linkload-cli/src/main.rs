@@ -18,7 +18,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Check { model } => check(&model),
-        Command::Run(args) => run::Config::new(args).and_then(|config| run::run(&config)),
+        Command::Run(args) => {
+            run::Config::new(args).and_then(|config| run::run(&config, &mut io::stdout().lock()))
+        }
         Command::Limits(args) => linkload_cli::limits::limits(&args),
         Command::Sweep(args) => linkload_cli::sweep::sweep(&args),
     };

@@ -10,7 +10,7 @@ use crate::{load, output, report};
 use anyhow::Context as _;
 use linkload::scene::AxialPlane;
 use linkload::{Cycle, CycleError, LoadComponent, run_cycle_parallel};
-use std::io::{self, Write as _};
+use std::io::{self, Write};
 use std::path::PathBuf;
 
 /// A checked `run` invocation.
@@ -154,8 +154,8 @@ impl std::fmt::Display for Verdict {
 
 impl std::error::Error for Verdict {}
 
-/// Runs the cycle and writes every output.
-pub fn run(config: &Config) -> anyhow::Result<()> {
+/// Runs the cycle, writes every output and prints the tables to `out`.
+pub fn run(config: &Config, mut out: &mut dyn Write) -> anyhow::Result<()> {
     let loaded = load(&config.model)?;
     let file_cycle = *loaded.model.cycle();
     let cycle = Cycle {
@@ -303,7 +303,6 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
         .commit()
         .context("moving the outputs to their final names")?;
 
-    let mut out = io::stdout().lock();
     output::table::overview(
         &mut out,
         &model,
@@ -320,7 +319,7 @@ pub fn run(config: &Config) -> anyhow::Result<()> {
     if config.open
         && let Some(report) = written.iter().find(|f| f.ends_with("report.html"))
     {
-        open_in_browser(report, &mut out)?;
+        open_in_browser(report, out)?;
     }
     // Both limits are judged; the first that fails sets the exit code, and
     // every failure is named.
@@ -414,7 +413,7 @@ pub fn cycle_error(e: CycleError<io::Error>, model: &std::path::Path) -> anyhow:
 }
 
 /// Opens `file` with the desktop's opener; failing to is not an error of the run.
-fn open_in_browser(file: &std::path::Path, out: &mut impl io::Write) -> io::Result<()> {
+fn open_in_browser(file: &std::path::Path, out: &mut dyn Write) -> io::Result<()> {
     let opener = if cfg!(target_os = "macos") {
         "open"
     } else if cfg!(target_os = "windows") {

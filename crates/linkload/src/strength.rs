@@ -271,13 +271,16 @@ const STRESS_SCAN: usize = 8;
 ///   common case: the forces peak together (at the root of the link, say).
 /// - An interval whose bound exceeds it holds forces that peak at different
 ///   places, and possibly a maximum inside. It is scanned at
-///   [`STRESS_SCAN`] points and the best of them refined by golden-section
-///   search to 1e-12 of the piece's length. Near a smooth maximum σ_eq
-///   departs from its peak quadratically, so the value is then exact to
-///   round-off; the search assumes σ_eq has one peak between two scanned
+///   [`STRESS_SCAN`] points, and every scanned local maximum is refined by
+///   golden-section search to 1e-12 of the piece's length. Near a smooth maximum σ_eq departs from its peak
+///   quadratically, so the value is then exact to round-off; the search
+///   assumes σ_eq has at most one peak between two neighbouring scanned
 ///   points.
 ///
-/// Ties keep the smallest s. Allocates nothing.
+/// At a concentrated mass, the two pieces meeting there both count, so the
+/// larger one-sided value is the one reported (a section's row in
+/// `internal.csv` shows the outboard side). Of equal values, the smallest s
+/// is reported. Allocates nothing.
 pub fn worst_stress(
     section: &SectionProperties,
     internal: &crate::internal::LinkInternal,
@@ -319,9 +322,10 @@ impl Probe {
         }
     }
 
-    /// Raises `best` (σ_eq, s) to this probe's; ties keep `best`.
+    /// Raises `best` (σ_eq, s) to this probe's; of equal values the one
+    /// with the smaller s is kept.
     fn offer(&self, best: &mut (f64, f64)) {
-        if self.sigma_eq > best.0 {
+        if self.sigma_eq > best.0 || (self.sigma_eq == best.0 && self.s < best.1) {
             *best = (self.sigma_eq, self.s);
         }
     }
@@ -409,15 +413,45 @@ fn refine(
     }
     let (a, b) = (lo.s, hi.s);
     let h = (b - a) / STRESS_SCAN as f64;
-    let mut local = if lo.sigma_eq >= hi.sigma_eq { *lo } else { *hi };
-    for k in 1..STRESS_SCAN {
-        let probe = Probe::at(section, piece, a + h * k as f64);
-        if probe.sigma_eq > local.sigma_eq {
-            local = probe;
+    let mut scan = [Probe::default(); STRESS_SCAN + 1];
+    scan[0] = *lo;
+    scan[STRESS_SCAN] = *hi;
+    for (k, probe) in scan.iter_mut().enumerate().take(STRESS_SCAN).skip(1) {
+        *probe = Probe::at(section, piece, a + h * k as f64);
+    }
+    // Every scanned local maximum is refined: σ_eq may have two peaks
+    // between the same cuts (where a force changes sign).
+    for k in 0..=STRESS_SCAN {
+        let here = scan[k].sigma_eq;
+        let before = if k > 0 {
+            scan[k - 1].sigma_eq
+        } else {
+            f64::NEG_INFINITY
+        };
+        let after = scan.get(k + 1).map_or(f64::NEG_INFINITY, |p| p.sigma_eq);
+        if here >= before && here >= after {
+            golden(
+                section,
+                piece,
+                &scan[k],
+                (scan[k].s - h).max(a),
+                (scan[k].s + h).min(b),
+                best,
+            );
         }
     }
-    // Golden-section search on the bracket around the best scanned point.
-    let (mut x0, mut x1) = ((local.s - h).max(a), (local.s + h).min(b));
+}
+
+/// Golden-section search for the largest σ_eq of `piece` on `[x0, x1]`,
+/// which holds `start`, down to 1e-12 of the piece's length; raises `best`.
+fn golden(
+    section: &SectionProperties,
+    piece: &crate::internal::Piece,
+    start: &Probe,
+    mut x0: f64,
+    mut x1: f64,
+    best: &mut (f64, f64),
+) {
     let tolerance = 1e-12 * (piece.s1 - piece.s0);
     let ratio = 0.5 * (5f64.sqrt() - 1.0);
     let sigma = |s: f64| Probe::at(section, piece, s);
@@ -437,7 +471,7 @@ fn refine(
             break; // the bracket is down to round-off
         }
     }
-    for probe in [local, left, right] {
+    for probe in [start, &left, &right] {
         probe.offer(best);
     }
 }
