@@ -224,8 +224,14 @@ pub fn run(config: &Config, mut out: &mut dyn Write) -> anyhow::Result<()> {
     let with_rows = files.is_some();
     let with_deflection = files.as_ref().is_some_and(SampleFiles::has_deflection);
     let block = block_len(robot.dof(), cycle.sections, with_rows);
-    let summary = thread_pool(config.jobs)?
-        .install(|| {
+    let pool = thread_pool(config.jobs)?;
+    let summary = if !with_rows && !keep {
+        // Nothing to see per sample: the summary alone, by an ordered
+        // reduction over blocks.
+        pool.install(|| linkload::summarize_cycle(&model, block))
+            .map_err(|e| cycle_error(never_sampled(e), &config.model))?
+    } else {
+        pool.install(|| {
             run_cycle_parallel(
                 &model,
                 block,
@@ -254,7 +260,8 @@ pub fn run(config: &Config, mut out: &mut dyn Write) -> anyhow::Result<()> {
                 },
             )
         })
-        .map_err(|e| cycle_error(e, &config.model))?;
+        .map_err(|e| cycle_error(e, &config.model))?
+    };
     if let Some(files) = files {
         files.finish().context("writing the per-sample files")?;
     }
@@ -401,6 +408,14 @@ fn step_of_largest_load(model: &linkload::Model, summary: &linkload::CycleSummar
         }
     }
     best.1
+}
+
+/// The error of a cycle that hands no sample over, as one that does.
+fn never_sampled(e: CycleError<std::convert::Infallible>) -> CycleError<io::Error> {
+    match e {
+        CycleError::NotFinite { step, t, link } => CycleError::NotFinite { step, t, link },
+        CycleError::Sample(never) => match never {},
+    }
 }
 
 /// A failed cycle as the user should read it: a writer's failure, or the

@@ -8,7 +8,7 @@ use crate::run::{UsageError, thread_pool};
 use anyhow::Context as _;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use linkload::variant::Variation;
-use linkload::{CycleError, CycleSummary, Material, Model, run_cycle_parallel};
+use linkload::{CycleSummary, Material, Model, summarize_cycle};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::io::{self, IsTerminal as _, Write as _};
@@ -276,17 +276,7 @@ fn header(axes: &[Axis], joints: usize) -> Vec<String> {
 fn evaluate(model: &Model, levels: &[(Field, Variation)]) -> Result<Vec<Field>, String> {
     let variations: Vec<Variation> = levels.iter().map(|(_, v)| v.clone()).collect();
     let model = model.varied(&variations).map_err(|e| e.to_string())?;
-    let summary = run_cycle_parallel(
-        &model,
-        BLOCK,
-        || (),
-        |(), _| Ok::<(), io::Error>(()),
-        |()| Ok(()),
-    )
-    .map_err(|e| match e {
-        CycleError::Sample(e) => e.to_string(),
-        other => other.to_string(),
-    })?;
+    let summary = summarize_cycle(&model, BLOCK).map_err(|e| e.to_string())?;
     Ok(metrics(&model, &summary))
 }
 

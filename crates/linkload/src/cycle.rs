@@ -401,6 +401,44 @@ where
     Ok(total.into_summary(model, stiffness.map(|_| ())))
 }
 
+/// The summary of the cycle alone, computed on the threads of the current
+/// rayon pool: identical to [`run_cycle`]'s, bit for bit, whatever the
+/// number of threads, with memory that does not grow with the number of
+/// steps.
+///
+/// The positions are cut into blocks of `block` consecutive ones; each
+/// block's extremes are found on one thread and merged with its
+/// neighbours' in block order (an ordered tree reduction, so no thread
+/// waits for a slower one). Use [`run_cycle_parallel`] to see the samples.
+///
+/// # Errors
+/// [`CycleError::NotFinite`] for the earliest position that cannot be
+/// computed in f64.
+pub fn summarize_cycle(
+    model: &Model,
+    block: usize,
+) -> Result<CycleSummary, CycleError<std::convert::Infallible>> {
+    use rayon::prelude::*;
+    let stiffness = stiffnesses(&model.robot);
+    let positions = model.cycle.positions();
+    let block = block.max(1);
+    let total = (0..positions.div_ceil(block))
+        .into_par_iter()
+        .map(|b| {
+            let range = b * block..((b + 1) * block).min(positions);
+            run_part(model, range, &stiffness, |_| Ok(()))
+        })
+        .reduce(
+            || Ok(Part::new(&model.robot)),
+            |earlier, later| {
+                let mut earlier = earlier?;
+                earlier.merge(later?);
+                Ok(earlier)
+            },
+        )?;
+    Ok(total.into_summary(model, stiffness.map(|_| ())))
+}
+
 /// The extremes of a run of consecutive positions.
 struct Part {
     envelope: LoadEnvelope,

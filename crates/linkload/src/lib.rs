@@ -25,6 +25,7 @@ pub type Mat3 = nalgebra::Matrix3<f64>;
 
 pub use cycle::{
     Cycle, CycleError, CycleSummary, GripperEnvelope, Model, Sample, run_cycle, run_cycle_parallel,
+    summarize_cycle,
 };
 pub use envelope::{Extreme, LoadComponent, LoadEnvelope, Range};
 pub use error::ModelError;

@@ -149,7 +149,7 @@ impl StrengthEnvelope {
             if sigma_bound <= link.sigma_eq.value {
                 continue;
             }
-            let (sigma_eq, s) = worst_stress(section, internal);
+            let (sigma_eq, s) = worst_stress_above(section, internal, link.sigma_eq.value);
             if sigma_eq > link.sigma_eq.value {
                 link.sigma_eq = Peak {
                     value: sigma_eq,
@@ -285,15 +285,37 @@ pub fn worst_stress(
     section: &SectionProperties,
     internal: &crate::internal::LinkInternal,
 ) -> (f64, f64) {
+    worst_stress_above(section, internal, f64::NEG_INFINITY)
+}
+
+/// [`worst_stress`] for a caller that only needs values above `floor` (Pa):
+/// the same result, bit for bit, whenever that result exceeds `floor`, and
+/// otherwise a value not above `floor`. Intervals whose bound does not
+/// exceed `floor` are not searched, so a cycle that keeps its worst stress
+/// so far searches little.
+///
+/// Whether an interval is searched depends only on its bound, the largest
+/// value at the cuts and `floor`, never on the order of the search, which
+/// is what makes the result independent of `floor` above it.
+pub fn worst_stress_above(
+    section: &SectionProperties,
+    internal: &crate::internal::LinkInternal,
+    floor: f64,
+) -> (f64, f64) {
     let mut best = (f64::NEG_INFINITY, 0.0);
     let mut buffer = [Probe::default(); MAX_CUTS];
     for piece in &internal.pieces {
-        let cuts = Cuts::of(section, piece, &mut buffer);
-        for probe in cuts.probes() {
+        for probe in Cuts::of(section, piece, &mut buffer).probes() {
             probe.offer(&mut best);
         }
+    }
+    // An interval is searched only if its bound exceeds this: the best value
+    // at any cut, with the tolerance, or the caller's floor.
+    let prune = (best.0 * (1.0 + STRESS_TOLERANCE)).max(floor);
+    for piece in &internal.pieces {
+        let cuts = Cuts::of(section, piece, &mut buffer);
         for pair in cuts.probes().windows(2) {
-            refine(section, piece, &pair[0], &pair[1], &mut best);
+            refine(section, piece, &pair[0], &pair[1], prune, &mut best);
         }
     }
     best
@@ -406,9 +428,10 @@ fn refine(
     piece: &crate::internal::Piece,
     lo: &Probe,
     hi: &Probe,
+    prune: f64,
     best: &mut (f64, f64),
 ) {
-    if lo.bound(hi, section) <= best.0 * (1.0 + STRESS_TOLERANCE) {
+    if lo.bound(hi, section) <= prune {
         return;
     }
     let (a, b) = (lo.s, hi.s);
@@ -419,23 +442,30 @@ fn refine(
     for (k, probe) in scan.iter_mut().enumerate().take(STRESS_SCAN).skip(1) {
         *probe = Probe::at(section, piece, a + h * k as f64);
     }
-    // Every scanned local maximum is refined: σ_eq may have two peaks
+    for probe in &scan[1..STRESS_SCAN] {
+        probe.offer(best);
+    }
+    // Every scanned local maximum is refined, unless the bound of its two
+    // neighbouring scan intervals rules it out: σ_eq may have two peaks
     // between the same cuts (where a force changes sign).
     for k in 0..=STRESS_SCAN {
-        let here = scan[k].sigma_eq;
-        let before = if k > 0 {
-            scan[k - 1].sigma_eq
-        } else {
-            f64::NEG_INFINITY
-        };
-        let after = scan.get(k + 1).map_or(f64::NEG_INFINITY, |p| p.sigma_eq);
-        if here >= before && here >= after {
+        let neighbour = |j: Option<usize>| j.and_then(|j| scan.get(j));
+        let (before, after) = (neighbour(k.checked_sub(1)), neighbour(Some(k + 1)));
+        let here = &scan[k];
+        let peak = before.is_none_or(|p| here.sigma_eq >= p.sigma_eq)
+            && after.is_none_or(|p| here.sigma_eq >= p.sigma_eq);
+        let bracket = [before, after]
+            .into_iter()
+            .flatten()
+            .map(|p| here.bound(p, section))
+            .fold(f64::NEG_INFINITY, f64::max);
+        if peak && bracket > prune {
             golden(
                 section,
                 piece,
-                &scan[k],
-                (scan[k].s - h).max(a),
-                (scan[k].s + h).min(b),
+                here,
+                (here.s - h).max(a),
+                (here.s + h).min(b),
                 best,
             );
         }

@@ -783,3 +783,30 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(seeded(256, 0x5eed_0011))]
+
+    /// `worst_stress_above` is `worst_stress` bit for bit wherever the
+    /// result exceeds the floor, and never claims more than the floor
+    /// otherwise: a cycle that passes its worst stress so far as the floor
+    /// keeps the same envelope as one that searches every instant.
+    #[test]
+    fn a_floor_changes_nothing_above_it(
+        (internal, _length) in random_internal(),
+        shape in shape(),
+        fraction in prop_oneof![Just(0.0), Just(1.0), 0.0..1.5f64],
+    ) {
+        let section = SectionProperties::new(&shape);
+        let exact = worst_stress(&section, &internal);
+        for floor in [f64::NEG_INFINITY, exact.0 * fraction, exact.0 * (1.0 - 1e-15)] {
+            let above = linkload::strength::worst_stress_above(&section, &internal, floor);
+            if exact.0 > floor {
+                prop_assert_eq!(above.0.to_bits(), exact.0.to_bits(), "floor {}", floor);
+                prop_assert_eq!(above.1.to_bits(), exact.1.to_bits(), "floor {}", floor);
+            } else {
+                prop_assert!(above.0 <= floor, "{:?} above the floor {}", above, floor);
+            }
+        }
+    }
+}
