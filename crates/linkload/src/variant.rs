@@ -224,3 +224,162 @@ fn with_payload_mass(robot: Robot, mass: f64) -> Result<Robot, ModelError> {
     };
     robot.with_payload(Some(payload))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Dh, Joint, JointLimits, JointType, MassDensity, VAxis};
+    use crate::motion::MotionLaw;
+
+    fn model() -> Model {
+        let body = Body {
+            start: Vec3::new(-0.5, 0.0, 0.0),
+            end: Vec3::zeros(),
+            shape: Shape::Tube { d: 0.06, t: 0.004 },
+            v_axis: VAxis::Default,
+            area_override: None,
+            material: Material::preset("steel_s355").expect("preset"),
+        };
+        let link = |name: &str| crate::model::Link {
+            name: name.into(),
+            joint: Joint {
+                kind: JointType::Revolute,
+                dh: Dh {
+                    theta: 0.0,
+                    d: 0.0,
+                    a: 0.5,
+                    alpha: 0.0,
+                },
+                limits: JointLimits::default(),
+            },
+            body: body.clone(),
+        };
+        let robot = Robot::new(Vec3::new(0.0, 0.0, -9.81), vec![link("a"), link("b")])
+            .and_then(|r| r.with_point_mass(1, PointMass::new("drive", 2.0, Vec3::zeros())))
+            .and_then(|r| r.with_joint_stiffness(2, 5e4))
+            .and_then(|r| r.with_payload(Some(PointMass::new("part", 1.0, Vec3::zeros()))))
+            .expect("valid robot");
+        let laws = vec![
+            MotionLaw::quintic(0.0, 1.0, 0.0, 1.0).expect("law"),
+            MotionLaw::constant_velocity(0.2, -0.5).expect("law"),
+        ];
+        Model::new(
+            robot,
+            laws,
+            Cycle {
+                duration: 1.0,
+                steps: 10,
+                sections: 3,
+            },
+        )
+        .expect("valid model")
+    }
+
+    #[test]
+    fn a_new_body_keeps_the_masses_the_payload_and_the_joint_stiffness() {
+        let m = model();
+        let varied = m
+            .varied(&[Variation::Section {
+                link: 2,
+                dimension: Dimension::D,
+                value: 0.08,
+            }])
+            .expect("valid");
+        let robot = varied.robot();
+        assert_eq!(
+            robot.links()[1].body.shape,
+            Shape::Tube { d: 0.08, t: 0.004 }
+        );
+        assert_eq!(robot.point_masses(0), m.robot().point_masses(0));
+        assert_eq!(robot.payload(), m.robot().payload());
+        assert_eq!(robot.joint_stiffness(1), Some(5e4));
+        // The area grows as π((d)² − (d − 2t)²)/4: the mass per length with it.
+        let area = |d: f64| std::f64::consts::PI / 4.0 * (d * d - (d - 0.008) * (d - 0.008));
+        let ratio = robot.props()[1].mass_per_length / m.robot().props()[1].mass_per_length;
+        assert!((ratio - area(0.08) / area(0.06)).abs() < 1e-14);
+        assert_eq!(robot.props()[0], m.robot().props()[0]);
+    }
+
+    #[test]
+    fn a_faster_cycle_is_the_same_motion_in_less_time() {
+        let m = model();
+        let k = 1.6;
+        let fast = m.varied(&[Variation::Speed(k)]).expect("valid");
+        assert_eq!(fast.cycle().duration, 1.0 / k);
+        for t in [0.0, 0.13, 0.4, 0.6] {
+            for (slow, quick) in m.motion().iter().zip(fast.motion()) {
+                let (a, b) = (slow.eval(k * t), quick.eval(t));
+                assert!((b.q - a.q).abs() <= 1e-15 * a.q.abs().max(1.0));
+                assert!((b.qd - k * a.qd).abs() <= 1e-14 * a.qd.abs().max(1.0));
+                assert!((b.qdd - k * k * a.qdd).abs() <= 1e-14 * a.qdd.abs().max(1.0));
+            }
+        }
+    }
+
+    #[test]
+    fn the_payload_mass_scales_its_inertia_and_zero_removes_it() {
+        let m = model();
+        let heavy = m.varied(&[Variation::Payload(4.0)]).expect("valid");
+        let p = heavy.robot().payload().expect("payload");
+        assert_eq!(p.mass, 4.0);
+        assert_eq!(
+            p.inertia_local,
+            m.robot().payload().expect("payload").inertia_local * 4.0
+        );
+        let none = m.varied(&[Variation::Payload(0.0)]).expect("valid");
+        assert!(none.robot().payload().is_none());
+        let e = m.varied(&[Variation::Payload(-1.0)]).expect_err("negative");
+        assert_eq!(e.path, "payload.mass");
+    }
+
+    #[test]
+    fn impossible_variants_name_the_key_and_the_reason() {
+        let m = model();
+        let cases = [
+            (
+                Variation::Section {
+                    link: 1,
+                    dimension: Dimension::H,
+                    value: 0.1,
+                },
+                "link[1].section.h",
+                "has no dimension `h`",
+            ),
+            (
+                Variation::Section {
+                    link: 2,
+                    dimension: Dimension::T,
+                    value: 0.03,
+                },
+                "link[2].section.t",
+                "leaves no bore",
+            ),
+            (
+                Variation::Section {
+                    link: 3,
+                    dimension: Dimension::D,
+                    value: 0.1,
+                },
+                "link[3]",
+                "links 1 to 2",
+            ),
+            (Variation::Speed(0.0), "speed", "positive"),
+            (
+                Variation::Material {
+                    link: 1,
+                    material: Material {
+                        mass: MassDensity::Density(-1.0),
+                        ..Material::preset("steel_s235").expect("preset")
+                    },
+                },
+                "link[1].material",
+                "",
+            ),
+        ];
+        for (variation, path, reason) in cases {
+            let e = m.varied(&[variation.clone()]).expect_err("impossible");
+            assert!(e.path.starts_with(path), "{variation:?}: {e}");
+            assert!(e.to_string().contains(reason), "{variation:?}: {e}");
+        }
+    }
+}

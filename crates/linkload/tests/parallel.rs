@@ -91,6 +91,10 @@ proptest! {
                 )
             })
             .expect("the parallel cycle runs");
+        let summarized = pool
+            .install(|| linkload::summarize_cycle(&model, block))
+            .expect("the summary alone");
+        prop_assert_eq!(&summarized, &serial);
         prop_assert_eq!(blocks, (steps + 1).div_ceil(block));
         prop_assert_eq!(&parallel_samples, &serial_samples);
         // PartialEq on f64 fields: equal values; the step and section fields
