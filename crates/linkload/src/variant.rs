@@ -377,7 +377,9 @@ mod tests {
             ),
         ];
         for (variation, path, reason) in cases {
-            let e = m.varied(&[variation.clone()]).expect_err("impossible");
+            let e = m
+                .varied(std::slice::from_ref(&variation))
+                .expect_err("impossible");
             assert!(e.path.starts_with(path), "{variation:?}: {e}");
             assert!(e.to_string().contains(reason), "{variation:?}: {e}");
         }
