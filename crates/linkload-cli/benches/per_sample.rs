@@ -10,7 +10,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use linkload::Model;
 use linkload::dynamics::{RigidBody, inverse_dynamics};
 use linkload::kinematics::Workspace;
-use linkload::strength::StrengthEnvelope;
+use linkload::strength::{StrengthEnvelope, worst_stress};
+use linkload::stress::SectionProperties;
 use std::hint::black_box;
 use std::path::Path;
 
@@ -95,6 +96,23 @@ fn full_sample(c: &mut Criterion, name: &str, file: &str) {
             k = (k + 1) % STATES;
             model.evaluate(&mut ws, times[k]);
             black_box(&ws);
+        })
+    });
+    // The exact worst stress of every link at every instant, without the
+    // cycle's shortcut (instants that cannot beat the worst so far are not
+    // searched): an upper bound of the per-sample cost.
+    let sections: Vec<SectionProperties> = robot
+        .links()
+        .iter()
+        .map(|l| SectionProperties::new(&l.body.shape))
+        .collect();
+    c.bench_function(&format!("{name}/full_sample_unpruned"), |b| {
+        b.iter(|| {
+            k = (k + 1) % STATES;
+            model.evaluate(&mut ws, times[k]);
+            for (section, internal) in sections.iter().zip(&ws.internal.links) {
+                black_box(worst_stress(section, internal));
+            }
         })
     });
     c.bench_function(&format!("{name}/full_sample"), |b| {

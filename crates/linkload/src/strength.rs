@@ -123,9 +123,10 @@ impl StrengthEnvelope {
         for (i, (link, internal)) in self.links.iter_mut().zip(&ws.internal.links).enumerate() {
             let section = &self.sections[i];
             // One pass over the cuts of every piece (its ends and the critical
-            // points of all six forces) gives the forces' exact extremes and
-            // a bound on σ_eq.
-            let mut sigma_bound = f64::NEG_INFINITY;
+            // points of all six forces) gives the forces' exact extremes, the
+            // largest σ_eq at a cut and a bound on σ_eq between cuts.
+            let mut at_cuts = (f64::NEG_INFINITY, 0.0);
+            let mut between = f64::NEG_INFINITY;
             for piece in &internal.pieces {
                 let cuts = Cuts::of(section, piece, &mut buffer);
                 for probe in cuts.probes() {
@@ -141,15 +142,24 @@ impl StrengthEnvelope {
                         range.offer_max(peak);
                     }
                 }
-                sigma_bound = sigma_bound.max(cuts.bound(section));
+                for probe in cuts.probes() {
+                    probe.offer(&mut at_cuts);
+                }
+                between = between.max(cuts.bound_between(section));
             }
-            // The exact search runs only when this instant could beat the
-            // worst stress of the cycle so far: which instants it runs for
-            // does not change the result.
-            if sigma_bound <= link.sigma_eq.value {
+            // Nothing here can beat the worst stress of the cycle so far: no
+            // search (which instants are searched does not change the result).
+            let floor = link.sigma_eq.value;
+            if at_cuts.0.max(between) <= floor {
                 continue;
             }
-            let (sigma_eq, s) = worst_stress_above(section, internal, link.sigma_eq.value);
+            // The largest value at a cut is proved the maximum, as
+            // `worst_stress_above` would find it; otherwise search.
+            let (sigma_eq, s) = if between <= (at_cuts.0 * (1.0 + STRESS_TOLERANCE)).max(floor) {
+                at_cuts
+            } else {
+                worst_stress_above(section, internal, floor)
+            };
             if sigma_eq > link.sigma_eq.value {
                 link.sigma_eq = Peak {
                     value: sigma_eq,
@@ -254,7 +264,7 @@ pub fn stresses_at(
 pub const STRESS_TOLERANCE: f64 = 1e-13;
 
 /// Uniform points scanned in an interval the bound does not settle, before
-/// its golden-section refinement.
+/// its refinement by Brent's search.
 const STRESS_SCAN: usize = 8;
 
 /// The largest equivalent stress along a link (Pa) and where (m).
@@ -272,7 +282,7 @@ const STRESS_SCAN: usize = 8;
 /// - An interval whose bound exceeds it holds forces that peak at different
 ///   places, and possibly a maximum inside. It is scanned at
 ///   [`STRESS_SCAN`] points, and every scanned local maximum is refined by
-///   golden-section search to 1e-12 of the piece's length. Near a smooth maximum σ_eq departs from its peak
+///   Brent's search (golden section with parabolic steps). Near a smooth maximum σ_eq departs from its peak
 ///   quadratically, so the value is then exact to round-off; the search
 ///   assumes σ_eq has at most one peak between two neighbouring scanned
 ///   points.
@@ -409,13 +419,11 @@ impl<'a> Cuts<'a> {
         self.probes
     }
 
-    /// A bound of σ_eq over the whole piece.
-    fn bound(&self, section: &SectionProperties) -> f64 {
-        let probes = self.probes();
-        probes
+    /// A bound of σ_eq between the cuts.
+    fn bound_between(&self, section: &SectionProperties) -> f64 {
+        self.probes()
             .windows(2)
             .map(|pair| pair[0].bound(&pair[1], section))
-            .chain(probes.iter().map(|p| p.sigma_eq))
             .fold(f64::NEG_INFINITY, f64::max)
     }
 }
@@ -460,7 +468,7 @@ fn refine(
             .map(|p| here.bound(p, section))
             .fold(f64::NEG_INFINITY, f64::max);
         if peak && bracket > prune {
-            golden(
+            brent(
                 section,
                 piece,
                 here,
@@ -472,9 +480,13 @@ fn refine(
     }
 }
 
-/// Golden-section search for the largest σ_eq of `piece` on `[x0, x1]`,
-/// which holds `start`, down to 1e-12 of the piece's length; raises `best`.
-fn golden(
+/// Brent's search (golden section with parabolic steps; R. P. Brent,
+/// *Algorithms for Minimization without Derivatives*, 1973, ch. 5) for the
+/// largest σ_eq of `piece` on `[x0, x1]`, which holds `start`. It stops when
+/// s is known to about 1e-8 of itself plus 1e-12 of the piece's length,
+/// where σ_eq, flat at a smooth peak, is known to round-off. Every
+/// evaluated point is offered to `best`.
+fn brent(
     section: &SectionProperties,
     piece: &crate::internal::Piece,
     start: &Probe,
@@ -482,26 +494,76 @@ fn golden(
     mut x1: f64,
     best: &mut (f64, f64),
 ) {
-    let tolerance = 1e-12 * (piece.s1 - piece.s0);
-    let ratio = 0.5 * (5f64.sqrt() - 1.0);
-    let sigma = |s: f64| Probe::at(section, piece, s);
-    let mut left = sigma(x1 - ratio * (x1 - x0));
-    let mut right = sigma(x0 + ratio * (x1 - x0));
-    while x1 - x0 > tolerance {
-        if left.sigma_eq >= right.sigma_eq {
-            x1 = right.s;
-            right = left;
-            left = sigma(x1 - ratio * (x1 - x0));
-        } else {
-            x0 = left.s;
-            left = right;
-            right = sigma(x0 + ratio * (x1 - x0));
-        }
-        if left.s >= right.s {
-            break; // the bracket is down to round-off
-        }
-    }
-    for probe in [start, &left, &right] {
+    const RELATIVE: f64 = 1.5e-8; // √ε of f64
+    let absolute = 1e-12 * (piece.s1 - piece.s0);
+    let golden_step = 0.5 * (3.0 - 5f64.sqrt());
+    start.offer(best);
+    let mut sigma = |s: f64| {
+        let probe = Probe::at(section, piece, s);
         probe.offer(best);
+        probe.sigma_eq
+    };
+    // x: best so far; w: second best; v: the previous w.
+    let (mut x, mut fx) = (start.s, start.sigma_eq);
+    let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
+    let (mut step, mut previous_step) = (0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let middle = 0.5 * (x0 + x1);
+        let tol = RELATIVE * x.abs() + absolute;
+        if (x - middle).abs() <= 2.0 * tol - 0.5 * (x1 - x0) {
+            break;
+        }
+        let mut parabolic = false;
+        if previous_step.abs() > tol {
+            // The parabola through (v, fv), (w, fw), (x, fx); its vertex is x + p/q.
+            let r = (x - w) * (fx - fv);
+            let q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let older = previous_step;
+            previous_step = step;
+            if p.abs() < (0.5 * q * older).abs() && p > q * (x0 - x) && p < q * (x1 - x) {
+                step = p / q;
+                let u = x + step;
+                if u - x0 < 2.0 * tol || x1 - u < 2.0 * tol {
+                    step = if x < middle { tol } else { -tol };
+                }
+                parabolic = true;
+            }
+        }
+        if !parabolic {
+            previous_step = if x < middle { x1 - x } else { x0 - x };
+            step = golden_step * previous_step;
+        }
+        let u = if step.abs() >= tol {
+            x + step
+        } else {
+            x + tol.copysign(step)
+        };
+        let fu = sigma(u);
+        if fu >= fx {
+            if u < x {
+                x1 = x;
+            } else {
+                x0 = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                x0 = u;
+            } else {
+                x1 = u;
+            }
+            if fu >= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu >= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
     }
 }
