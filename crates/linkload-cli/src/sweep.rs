@@ -159,6 +159,13 @@ fn axes(args: &SweepArgs, model: &Model) -> anyhow::Result<Vec<Axis>> {
     };
     for axis in &args.section {
         check_link(axis.link, "--section")?;
+        if let Some(area) = model.robot().links()[axis.link - 1].body.area_override {
+            eprintln!(
+                "warning: link {} has an area override ({area} m²): its mass per length stays \
+                 the override's, while its stresses use each swept section",
+                axis.link
+            );
+        }
         let (link, dimension) = (axis.link, axis.dimension);
         axes.push(Axis {
             column: format!("link{link}_{dimension}_m"),
