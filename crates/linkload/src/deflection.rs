@@ -165,19 +165,19 @@ pub fn arm_deflection(
         let props = &robot.props()[i];
         let frame = &ws.frames[i];
         // Joint i's own compliance, about or along z_{i−1} through its location.
-        let (joint_point, axis) = crate::scene::joint_location(robot, ws, i);
-        let dq = match robot.joint_stiffness(i) {
-            Some(k) => -ws.internal.joints[i].effort / k,
-            None => 0.0,
-        };
-        out.joint_deflection[i] = dq;
-        match link.joint.kind {
-            JointType::Revolute => {
-                let r = axis * dq;
-                rotation += r;
-                displacement += r.cross(&(gripper - joint_point));
+        out.joint_deflection[i] = 0.0;
+        if let Some(k) = robot.joint_stiffness(i) {
+            let (joint_point, axis) = crate::scene::joint_location(robot, ws, i);
+            let dq = -ws.internal.joints[i].effort / k;
+            out.joint_deflection[i] = dq;
+            match link.joint.kind {
+                JointType::Revolute => {
+                    let r = axis * dq;
+                    rotation += r;
+                    displacement += r.cross(&(gripper - joint_point));
+                }
+                JointType::Prismatic => displacement += axis * dq,
             }
-            JointType::Prismatic => displacement += axis * dq,
         }
         // Link i bends as a cantilever from its centerline start.
         let tip = section_deflection(&ws.internal.links[i], stiffness, props.length);
