@@ -89,7 +89,6 @@ fn full_sample(c: &mut Criterion, name: &str, file: &str) {
     let mut rng = Seeded(7);
     let times: Vec<f64> = (0..STATES).map(|_| rng.uniform(0.0, duration)).collect();
     let mut ws = Workspace::new(robot);
-    let mut strength = StrengthEnvelope::new(robot);
     let mut k = 0;
     c.bench_function(&format!("{name}/evaluate"), |b| {
         b.iter(|| {
@@ -115,11 +114,22 @@ fn full_sample(c: &mut Criterion, name: &str, file: &str) {
             }
         })
     });
+    // What a run of the example does per sample: its cycle's positions in
+    // order, the strength envelope starting empty at each cycle's start.
+    let cycle = *model.cycle();
+    let fresh = StrengthEnvelope::new(robot);
+    let mut strength = fresh.clone();
+    let mut step = 0;
     c.bench_function(&format!("{name}/full_sample"), |b| {
         b.iter(|| {
-            k = (k + 1) % STATES;
-            model.evaluate(&mut ws, times[k]);
-            strength.update(&ws, k, times[k]);
+            if step == cycle.positions() {
+                step = 0;
+                strength.clone_from(&fresh);
+            }
+            let t = cycle.time(step);
+            model.evaluate(&mut ws, t);
+            strength.update(&ws, step, t);
+            step += 1;
             black_box(&strength);
         })
     });

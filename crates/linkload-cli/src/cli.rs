@@ -82,11 +82,11 @@ pub struct SweepArgs {
     /// Payload masses at the gripper, kg (0: none). The model's payload
     /// keeps its place and its inertia scales with the mass; without one, a
     /// point mass at the origin of the last frame.
-    #[arg(long, value_name = "LIST", value_parser = mass_list)]
+    #[arg(long, value_name = "LIST", value_parser = mass_list, allow_negative_numbers = true)]
     pub payload: Option<Values>,
     /// Speed factors k of the cycle (t → t/k): velocities scale by k,
     /// accelerations by k².
-    #[arg(long, value_name = "LIST", value_parser = factor_list)]
+    #[arg(long, value_name = "LIST", value_parser = factor_list, allow_negative_numbers = true)]
     pub speed: Option<Values>,
     /// A section dimension of a link (`h`, `b`, `t` or `d`, as in the model
     /// file), in metres or with a unit: `2.h=60mm,80mm` or `3.d=0.05:0.08:4`.
@@ -298,7 +298,12 @@ pub struct RunArgs {
     /// Write only summary.json (and print the tables): no per-sample CSV
     /// files and no report. Memory use does not grow with the number of
     /// steps, for cycles of millions of steps.
-    #[arg(long, conflicts_with_all = ["open", "figures", "at_step"])]
+    #[arg(
+        long,
+        conflicts_with_all = [
+            "open", "figures", "at_step", "view", "diagram_scale", "exaggeration", "axial_plane"
+        ]
+    )]
     pub summary_only: bool,
     /// Threads to sample the cycle on (default: every core). The results
     /// are the same, bit for bit, whatever the number.
@@ -444,3 +449,16 @@ fn positive_seconds(s: &str) -> Result<f64, String> {
         ))
     }
 }
+
+/// A command-line argument that the model shows to be wrong (exit code 2,
+/// like the arguments clap rejects).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UsageError {}

@@ -10,8 +10,21 @@ pub mod output;
 pub mod report;
 pub mod run;
 pub mod sweep;
+pub mod threads;
 
 /// Reads and checks a model file, with its diagnostic as the error.
 pub fn load(path: &std::path::Path) -> anyhow::Result<input::LoadedModel> {
     input::load(path).map_err(|d| anyhow::anyhow!("{d}"))
+}
+
+/// The model with `steps` steps in its cycle, when given, instead of the
+/// file's.
+pub fn with_steps(model: linkload::Model, steps: Option<u64>) -> anyhow::Result<linkload::Model> {
+    let Some(k) = steps else {
+        return Ok(model);
+    };
+    let mut cycle = *model.cycle();
+    cycle.steps =
+        usize::try_from(k).map_err(|_| anyhow::anyhow!("count too large for this machine"))?;
+    Ok(model.with_cycle(cycle)?)
 }

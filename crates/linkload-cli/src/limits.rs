@@ -2,9 +2,8 @@
 //! survives.
 
 use crate::cli::LimitsArgs;
-use crate::load;
 use crate::output::table::num;
-use anyhow::Context as _;
+use crate::{load, with_steps};
 use linkload::capacity::{Capacity, Limits, Parameter, capacity};
 use std::io::{self, Write as _};
 
@@ -14,12 +13,7 @@ pub fn limits(args: &LimitsArgs) -> anyhow::Result<()> {
         anyhow::bail!("give --min-safety X, --max-deflection D, or both");
     }
     let loaded = load(&args.model)?;
-    let mut model = loaded.model;
-    if let Some(k) = args.steps {
-        let mut cycle = *model.cycle();
-        cycle.steps = usize::try_from(k).context("count too large for this machine")?;
-        model = model.with_cycle(cycle)?;
-    }
+    let model = with_steps(loaded.model, args.steps)?;
     let limits = Limits {
         min_safety: args.min_safety,
         max_deflection: args.max_deflection,

@@ -30,7 +30,7 @@ fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             if let Some(verdict) = e.downcast_ref::<run::Verdict>() {
                 ExitCode::from(verdict.exit_code())
-            } else if e.downcast_ref::<run::UsageError>().is_some() {
+            } else if e.downcast_ref::<linkload_cli::cli::UsageError>().is_some() {
                 ExitCode::from(EXIT_USAGE)
             } else {
                 ExitCode::from(EXIT_FAILURE)

@@ -1,10 +1,11 @@
 //! `linkload run`: sample the cycle, stream the per-sample files, then write
 //! the summary, the report and the figures, all atomically.
 
-use crate::cli::{AxialPlaneArg, FigureFormat, RunArgs, ViewArg};
+use crate::cli::{AxialPlaneArg, FigureFormat, RunArgs, UsageError, ViewArg};
 use crate::output::csv::{SampleFiles, SampleRows};
 use crate::output::files::OutputDir;
 use crate::report::{Recording, Snapshot, figure, figures};
+use crate::threads::{SUMMARY_BLOCK, thread_pool};
 use crate::{load, output, report};
 
 use anyhow::Context as _;
@@ -93,19 +94,6 @@ pub enum Verdict {
         t: f64,
     },
 }
-
-/// A command-line argument that the model shows to be wrong (exit code 2,
-/// like the arguments clap rejects).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct UsageError(pub String);
-
-impl std::fmt::Display for UsageError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for UsageError {}
 
 /// Exit code of a run whose safety factor is below `--min-safety`.
 pub const EXIT_UNSAFE: u8 = 3;
@@ -376,21 +364,12 @@ struct Block {
 /// when nothing is written per sample.
 fn block_len(links: usize, sections: usize, with_rows: bool) -> usize {
     if !with_rows {
-        return 8192;
+        return SUMMARY_BLOCK;
     }
     // kinematics, joints, gripper and deflection rows, then loads and
     // internal forces at every section; about 250 bytes a row.
     let rows_per_sample = links * (3 + 2 * sections) + 1;
-    ((4 << 20) / (rows_per_sample * 250)).clamp(1, 8192)
-}
-
-/// A pool of `jobs` threads (default: one per core).
-pub fn thread_pool(jobs: Option<usize>) -> anyhow::Result<rayon::ThreadPool> {
-    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .with_context(|| format!("cannot start {jobs} threads"))
+    ((4 << 20) / (rows_per_sample * 250)).clamp(1, SUMMARY_BLOCK)
 }
 
 /// The step at which the largest distributed force of the cycle (in

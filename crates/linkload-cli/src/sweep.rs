@@ -2,9 +2,10 @@
 //! on a grid, in parallel, one CSV row per combination.
 
 use crate::cli::SweepArgs;
-use crate::load;
+use crate::cli::UsageError;
 use crate::output::table::num;
-use crate::run::{UsageError, thread_pool};
+use crate::threads::{SUMMARY_BLOCK, thread_pool};
+use crate::{load, with_steps};
 use anyhow::Context as _;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use linkload::variant::Variation;
@@ -19,9 +20,6 @@ use std::time::{Duration, Instant};
 /// Most combinations one sweep may run.
 pub const MAX_COMBINATIONS: usize = 1_000_000;
 
-/// Runs to sample per block in each combination's cycle.
-const BLOCK: usize = 8192;
-
 /// One swept parameter: its CSV column and its levels (the value as
 /// written, and the change it makes).
 struct Axis {
@@ -30,7 +28,8 @@ struct Axis {
 }
 
 /// A CSV field: a number, a count, a name, or nothing (a quantity the model
-/// cannot give, such as a safety factor without a yield strength).
+/// cannot give, such as a safety factor without a yield strength). `Empty`
+/// holds `None` because serde writes a `None` as an empty CSV field.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 enum Field {
@@ -45,12 +44,7 @@ const NONE: Field = Field::Empty(None);
 /// Runs the sweep and writes the CSV.
 pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     let loaded = load(&args.model)?;
-    let mut model = loaded.model;
-    if let Some(k) = args.steps {
-        let mut cycle = *model.cycle();
-        cycle.steps = usize::try_from(k).context("count too large for this machine")?;
-        model = model.with_cycle(cycle)?;
-    }
+    let model = with_steps(loaded.model, args.steps)?;
     let axes = axes(args, &model)?;
     if axes.is_empty() {
         return Err(UsageError(
@@ -69,34 +63,61 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         ))
         .into());
     };
+    // Every combination is checked before any is run: building a variant is
+    // cheap, and an impossible one is a mistake in the arguments.
+    for k in 0..count {
+        let levels = combination(&axes, k);
+        if let Err(e) = model.varied(&variations(&levels)) {
+            return Err(UsageError(format!(
+                "combination {} ({}) is not a valid model: {e}",
+                k + 1,
+                describe(&axes, &levels)
+            ))
+            .into());
+        }
+    }
+    let mut table = Table::create(&args.output, &header(&axes, model.robot().dof()))
+        .with_context(|| format!("cannot write {}", args.output.display()))?;
 
     let pool = thread_pool(args.jobs.map(|j| j as usize))?;
     let progress = Progress::new(count);
-    let rows: Vec<Result<Vec<Field>, String>> = pool.install(|| {
-        (0..count)
-            .into_par_iter()
-            .map(|k| {
-                let levels = combination(&axes, k);
-                let row = evaluate(&model, &levels);
-                progress.tick();
-                row.map(|metrics| {
-                    levels
-                        .iter()
-                        .map(|(field, _)| field.clone())
-                        .chain(metrics)
-                        .collect()
+    let mut safest = None::<(f64, usize)>;
+    let min_safety = axes.len() + 1; // the column after the arm's mass
+    for first in (0..count).step_by(CHUNK) {
+        let last = (first + CHUNK).min(count);
+        let rows: Vec<Result<Vec<Field>, String>> = pool.install(|| {
+            (first..last)
+                .into_par_iter()
+                .map(|k| {
+                    let levels = combination(&axes, k);
+                    let row = evaluate(&model, &levels);
+                    progress.tick();
+                    row.map(|metrics| levels.into_iter().map(|(f, _)| f).chain(metrics).collect())
+                        .map_err(|e| {
+                            format!(
+                                "combination {} ({}): {e}",
+                                k + 1,
+                                describe(&axes, &combination(&axes, k))
+                            )
+                        })
                 })
-                .map_err(|e| format!("combination {} ({}): {e}", k + 1, describe(&axes, &levels)))
-            })
-            .collect()
-    });
-    progress.finish();
-    let mut table = Vec::with_capacity(count);
-    for row in rows {
-        table.push(row.map_err(|e| anyhow::anyhow!("{}: {e}", args.model.display()))?);
+                .collect()
+        });
+        for (k, row) in (first..).zip(rows) {
+            let row = row.map_err(|e| anyhow::anyhow!("{}: {e}", args.model.display()))?;
+            if let Field::Number(x) = row[min_safety]
+                && safest.is_none_or(|(best, _)| x < best)
+            {
+                safest = Some((x, k));
+            }
+            table
+                .row(&row)
+                .with_context(|| format!("cannot write {}", args.output.display()))?;
+        }
     }
-    let header = header(&axes, model.robot().dof());
-    write_atomically(&args.output, &header, &table)
+    progress.finish();
+    table
+        .commit()
         .with_context(|| format!("cannot write {}", args.output.display()))?;
 
     let mut out = io::stdout().lock();
@@ -106,15 +127,7 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         loaded.name,
         model.cycle().steps
     )?;
-    if let Some((k, safety)) = table
-        .iter()
-        .enumerate()
-        .filter_map(|(k, row)| match row[axes.len() + 1] {
-            Field::Number(x) => Some((k, x)),
-            _ => None,
-        })
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-    {
+    if let Some((safety, k)) = safest {
         writeln!(
             out,
             "Smallest safety factor: {} with {}.",
@@ -125,6 +138,10 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     writeln!(out, "wrote {}", args.output.display())?;
     Ok(())
 }
+
+/// Combinations evaluated in parallel before their rows are written: the
+/// rows in memory stay few whatever the size of the grid.
+const CHUNK: usize = 1024;
 
 /// The swept parameters, in the order payload, speed, sections, materials.
 fn axes(args: &SweepArgs, model: &Model) -> anyhow::Result<Vec<Axis>> {
@@ -157,8 +174,18 @@ fn axes(args: &SweepArgs, model: &Model) -> anyhow::Result<Vec<Axis>> {
             Ok(())
         }
     };
-    for axis in &args.section {
+    for (k, axis) in args.section.iter().enumerate() {
         check_link(axis.link, "--section")?;
+        if args.section[..k]
+            .iter()
+            .any(|a| (a.link, a.dimension) == (axis.link, axis.dimension))
+        {
+            return Err(UsageError(format!(
+                "--section {}.{} is given twice; give all its values in one list",
+                axis.link, axis.dimension
+            ))
+            .into());
+        }
         if let Some(area) = model.robot().links()[axis.link - 1].body.area_override {
             eprintln!(
                 "warning: link {} has an area override ({area} m²): its mass per length stays \
@@ -176,8 +203,15 @@ fn axes(args: &SweepArgs, model: &Model) -> anyhow::Result<Vec<Axis>> {
             }),
         });
     }
-    for axis in &args.material {
+    for (k, axis) in args.material.iter().enumerate() {
         check_link(axis.link, "--material")?;
+        if args.material[..k].iter().any(|a| a.link == axis.link) {
+            return Err(UsageError(format!(
+                "--material {} is given twice; give all its materials in one list",
+                axis.link
+            ))
+            .into());
+        }
         let levels = axis
             .names
             .iter()
@@ -236,13 +270,18 @@ fn combination(axes: &[Axis], mut k: usize) -> Vec<(Field, Variation)> {
     levels
 }
 
-/// `payload_kg = 2, link2_h_m = 0.06`, for messages.
+/// The changes a combination makes.
+fn variations(levels: &[(Field, Variation)]) -> Vec<Variation> {
+    levels.iter().map(|(_, v)| v.clone()).collect()
+}
+
+/// `payload_kg = 2.0, link2_h_m = 0.06`, for messages.
 fn describe(axes: &[Axis], levels: &[(Field, Variation)]) -> String {
     axes.iter()
         .zip(levels)
         .map(|(axis, (field, _))| {
             let value = match field {
-                Field::Number(x) => x.to_string(),
+                Field::Number(x) => format!("{x:?}"),
                 Field::Text(s) => s.clone(),
                 Field::Count(n) => n.to_string(),
                 Field::Empty(_) => String::new(),
@@ -281,9 +320,10 @@ fn header(axes: &[Axis], joints: usize) -> Vec<String> {
 /// The results of one combination, in [`header`]'s order after the
 /// parameters.
 fn evaluate(model: &Model, levels: &[(Field, Variation)]) -> Result<Vec<Field>, String> {
-    let variations: Vec<Variation> = levels.iter().map(|(_, v)| v.clone()).collect();
-    let model = model.varied(&variations).map_err(|e| e.to_string())?;
-    let summary = summarize_cycle(&model, BLOCK).map_err(|e| e.to_string())?;
+    let model = model
+        .varied(&variations(levels))
+        .map_err(|e| e.to_string())?;
+    let summary = summarize_cycle(&model, SUMMARY_BLOCK).map_err(|e| e.to_string())?;
     Ok(metrics(&model, &summary))
 }
 
@@ -336,41 +376,63 @@ fn metrics(model: &Model, summary: &CycleSummary) -> Vec<Field> {
     row
 }
 
-/// Writes the table to a hidden file beside `path`, then renames it: a
-/// failed sweep leaves no file, and never half a file.
-fn write_atomically(path: &Path, header: &[String], rows: &[Vec<Field>]) -> anyhow::Result<()> {
-    let name = path
-        .file_name()
-        .context("the output must name a file")?
-        .to_string_lossy();
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty());
-    let temp: PathBuf = dir
-        .unwrap_or(Path::new("."))
-        .join(format!(".{name}.partial-{}", std::process::id()));
-    let result = (|| -> anyhow::Result<()> {
-        let file = std::fs::File::create(&temp)?;
-        let mut out = csv::WriterBuilder::new()
-            .has_headers(false)
-            .from_writer(io::BufWriter::new(file));
-        out.write_record(header)?;
-        for row in rows {
-            out.serialize(row)?;
-        }
-        out.into_inner()
-            .map_err(|e| e.into_error())?
-            .into_inner()
-            .map_err(|e| e.into_error())?
-            .sync_all()?;
+/// The sweep's CSV, written to a hidden file beside its final path and
+/// renamed on [`Table::commit`]: a failed sweep leaves no file, and never
+/// half a file.
+struct Table {
+    out: csv::Writer<io::BufWriter<std::fs::File>>,
+    temp: PathBuf,
+    path: PathBuf,
+    committed: bool,
+}
+
+impl Table {
+    /// Checks the final path and writes the header.
+    fn create(path: &Path, header: &[String]) -> anyhow::Result<Table> {
+        let name = path
+            .file_name()
+            .context("the output must name a file")?
+            .to_string_lossy();
         if path.is_dir() {
             anyhow::bail!("{} is a directory", path.display());
         }
-        std::fs::rename(&temp, path)?;
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temp);
+        let dir = path.parent().filter(|p| !p.as_os_str().is_empty());
+        let temp = dir
+            .unwrap_or(Path::new("."))
+            .join(format!(".{name}.partial-{}", std::process::id()));
+        let file = std::fs::File::create(&temp)?;
+        let mut table = Table {
+            out: csv::WriterBuilder::new()
+                .has_headers(false)
+                .from_writer(io::BufWriter::new(file)),
+            temp,
+            path: path.to_owned(),
+            committed: false,
+        };
+        table.out.write_record(header)?;
+        Ok(table)
     }
-    result
+
+    fn row(&mut self, row: &[Field]) -> anyhow::Result<()> {
+        Ok(self.out.serialize(row)?)
+    }
+
+    /// Flushes the file and gives it its final name.
+    fn commit(mut self) -> anyhow::Result<()> {
+        self.out.flush()?;
+        self.out.get_ref().get_ref().sync_all()?;
+        std::fs::rename(&self.temp, &self.path)?;
+        self.committed = true;
+        Ok(())
+    }
+}
+
+impl Drop for Table {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_file(&self.temp);
+        }
+    }
 }
 
 /// A progress bar on stderr for sweeps that last more than a second, and

@@ -404,25 +404,33 @@ fn sweeps_that_cannot_be_run_are_refused_before_any_file_is_written() {
     let csv = tmp.path().join("sweep.csv");
     let paper = example("rrrrt.toml");
     let ur5 = example("ur5.toml");
-    let cases: [(&Path, Vec<&str>, i32, &str); 7] = [
+    // Impossible combinations are mistakes in the arguments (exit 2), found
+    // before any combination runs.
+    let cases: [(&Path, Vec<&str>, i32, &str); 9] = [
         (
             &paper,
             vec!["--section", "2.d=0.1"],
-            1,
+            2,
             "rectangle section has no dimension `d`",
         ),
         (
             &ur5,
             vec!["--section", "2.t=1mm,50mm"],
-            1,
+            2,
             "combination 2 (link2_t_m = 0.05)",
         ),
-        (&ur5, vec!["--section", "2.t=1mm,50mm"], 1, "leaves no bore"),
+        (&ur5, vec!["--section", "2.t=1mm,50mm"], 2, "leaves no bore"),
         (
             &paper,
             vec!["--payload", "1,heavy"],
             2,
             "`heavy` is not a mass in kg",
+        ),
+        (
+            &paper,
+            vec!["--payload", "-1"],
+            2,
+            "a payload mass must be zero or positive",
         ),
         (
             &paper,
@@ -435,6 +443,12 @@ fn sweeps_that_cannot_be_run_are_refused_before_any_file_is_written() {
             vec!["--section", "9.h=0.1"],
             2,
             "names link 9, but the model has links 1 to 5",
+        ),
+        (
+            &paper,
+            vec!["--section", "2.h=0.1", "--section", "2.h=0.2"],
+            2,
+            "--section 2.h is given twice",
         ),
         (&paper, vec![], 2, "give at least one parameter to sweep"),
     ];

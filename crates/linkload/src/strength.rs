@@ -150,12 +150,16 @@ impl StrengthEnvelope {
             // Nothing here can beat the worst stress of the cycle so far: no
             // search (which instants are searched does not change the result).
             let floor = link.sigma_eq.value;
-            if at_cuts.0.max(between) <= floor {
+            let settled = Settled {
+                at_cuts: at_cuts.0,
+                floor,
+            };
+            if at_cuts.0 <= floor && settled.rules_out(between) {
                 continue;
             }
             // The largest value at a cut is proved the maximum, as
             // `worst_stress_above` would find it; otherwise search.
-            let (sigma_eq, s) = if between <= (at_cuts.0 * (1.0 + STRESS_TOLERANCE)).max(floor) {
+            let (sigma_eq, s) = if settled.rules_out(between) {
                 at_cuts
             } else {
                 worst_stress_above(section, internal, floor)
@@ -319,16 +323,37 @@ pub fn worst_stress_above(
             probe.offer(&mut best);
         }
     }
-    // An interval is searched only if its bound exceeds this: the best value
-    // at any cut, with the tolerance, or the caller's floor.
-    let prune = (best.0 * (1.0 + STRESS_TOLERANCE)).max(floor);
+    // An interval is searched only if its bound could beat both the best
+    // value at any cut and the caller's floor.
+    let settled = Settled {
+        at_cuts: best.0,
+        floor,
+    };
     for piece in &internal.pieces {
         let cuts = Cuts::of(section, piece, &mut buffer);
         for pair in cuts.probes().windows(2) {
-            refine(section, piece, &pair[0], &pair[1], prune, &mut best);
+            refine(section, piece, &pair[0], &pair[1], &settled, &mut best);
         }
     }
     best
+}
+
+/// When an interval's bound shows that searching it cannot change the
+/// result: the bound is within [`STRESS_TOLERANCE`] of the largest value at
+/// a cut, or below the caller's floor by more than that tolerance (a bound
+/// computed in floating point can fall short of a value inside by a few
+/// ulps, and a floor must never decide what a search without it finds).
+#[derive(Debug, Clone, Copy)]
+struct Settled {
+    at_cuts: f64,
+    floor: f64,
+}
+
+impl Settled {
+    fn rules_out(&self, bound: f64) -> bool {
+        bound <= self.at_cuts * (1.0 + STRESS_TOLERANCE)
+            || bound * (1.0 + STRESS_TOLERANCE) <= self.floor
+    }
 }
 
 /// Most cuts of a piece: its two ends and up to two critical points of each
@@ -436,10 +461,10 @@ fn refine(
     piece: &crate::internal::Piece,
     lo: &Probe,
     hi: &Probe,
-    prune: f64,
+    settled: &Settled,
     best: &mut (f64, f64),
 ) {
-    if lo.bound(hi, section) <= prune {
+    if settled.rules_out(lo.bound(hi, section)) {
         return;
     }
     let (a, b) = (lo.s, hi.s);
@@ -467,7 +492,7 @@ fn refine(
             .flatten()
             .map(|p| here.bound(p, section))
             .fold(f64::NEG_INFINITY, f64::max);
-        if peak && bracket > prune {
+        if peak && !settled.rules_out(bracket) {
             brent(
                 section,
                 piece,
