@@ -26,7 +26,7 @@
 //! before the start (s_m ≤ 0) loads joint i directly; one beyond the end acts
 //! on every cut.
 
-use crate::kinematics::{FrameState, Workspace};
+use crate::kinematics::Workspace;
 use crate::model::{JointType, PointMass, Robot};
 use crate::poly::Cubic;
 use crate::{Mat3, Vec3};
@@ -280,12 +280,14 @@ fn snap_to_ends(s_m: f64, length: f64) -> f64 {
 /// force (N) and moment about its centre (N·m).
 fn mass_load(
     mass: &PointMass,
-    frame: &FrameState,
+    accel_local: &Vec3,
     gravity_local: &Vec3,
     omega: &Vec3,
     epsilon: &Vec3,
 ) -> (Vec3, Vec3) {
-    let accel = frame.to_local(&frame.point_accel(&mass.position_local));
+    // Acceleration of the mass's centre (eq. 11), all in frame i.
+    let p = &mass.position_local;
+    let accel = accel_local + omega.cross(&omega.cross(p)) + epsilon.cross(p);
     let force = (gravity_local - accel) * mass.mass;
     let i: &Mat3 = &mass.inertia_local;
     let moment = -(i * epsilon + omega.cross(&(i * omega)));
@@ -330,6 +332,7 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
         // Loads of the concentrated masses.
         let omega = frame.to_local(&frame.omega_base);
         let epsilon = frame.to_local(&frame.epsilon_base);
+        let accel = frame.to_local(&frame.accel_base);
         let g_local = frame.to_local(&gravity);
         assert_eq!(
             buffers.mass_loads[i].len(),
@@ -337,7 +340,7 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
             "the workspace was built for another robot"
         );
         for (slot, m) in buffers.mass_loads[i].iter_mut().zip(robot.all_masses(i)) {
-            let (force, moment) = mass_load(m, frame, &g_local, &omega, &epsilon);
+            let (force, moment) = mass_load(m, &accel, &g_local, &omega, &epsilon);
             let r = m.position_local - link.body.start;
             *slot = (force, r.cross(&force) + moment);
         }
@@ -363,6 +366,16 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
             loads.force_slope_local,
             loads.moment_local,
         );
+        // The pieces' coefficients are formed in section axes, where u is
+        // (1, 0, 0) and u × x is (0, −x_w, x_v) (the axes are right-handed).
+        let cross_u = |x: Vec3| Vec3::new(0.0, -x.z, x.y);
+        let (f0_axes, f1_axes, m_axes) = (
+            loads.force_start_axes,
+            loads.force_slope_axes,
+            loads.moment_axes,
+        );
+        let (s_end_axes, m_end_axes) = (to_axes(s_end), to_axes(m_end));
+        let (u_s_end, u_f0, u_f1) = (cross_u(s_end_axes), cross_u(f0_axes), cross_u(f1_axes));
         let pieces = &mut buffers.links[i].pieces;
         pieces.clear();
         let mut s1 = length;
@@ -373,31 +386,32 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
             } else {
                 0.0
             };
-            let outboard = s_end + sum_force;
+            let (sum_force_axes, sum_moment_axes) = (to_axes(sum_force), to_axes(sum_moment));
             let force = [
-                outboard + f0 * length + f1 * (length * length / 2.0),
-                -f0,
-                -f1 / 2.0,
+                s_end_axes + sum_force_axes + f0_axes * length + f1_axes * (length * length / 2.0),
+                -f0_axes,
+                -f1_axes / 2.0,
             ];
-            let u_s_end = u.cross(&s_end);
-            let u_f0 = u.cross(&f0);
-            let u_f1 = u.cross(&f1);
             let moment = [
-                m_end
+                m_end_axes
                     + u_s_end * length
-                    + sum_moment
+                    + sum_moment_axes
                     + u_f0 * (length * length / 2.0)
                     + u_f1 * (length * length * length / 3.0)
-                    + m * length,
-                -u_s_end - u.cross(&sum_force) - u_f0 * length - u_f1 * (length * length / 2.0) - m,
+                    + m_axes * length,
+                -u_s_end
+                    - cross_u(sum_force_axes)
+                    - u_f0 * length
+                    - u_f1 * (length * length / 2.0)
+                    - m_axes,
                 u_f0 / 2.0,
                 u_f1 / 6.0,
             ];
             pieces.push(Piece {
                 s0,
                 s1,
-                force: force.map(to_axes),
-                moment: moment.map(to_axes),
+                force,
+                moment,
             });
             if s0 <= 0.0 {
                 break;

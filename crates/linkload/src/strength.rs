@@ -162,7 +162,7 @@ impl StrengthEnvelope {
             let (sigma_eq, s) = if settled.rules_out(between) {
                 at_cuts
             } else {
-                worst_stress_above(section, internal, floor)
+                search_between_cuts(section, internal, at_cuts, floor, &mut buffer)
             };
             if sigma_eq > link.sigma_eq.value {
                 link.sigma_eq = Peak {
@@ -316,21 +316,33 @@ pub fn worst_stress_above(
     internal: &crate::internal::LinkInternal,
     floor: f64,
 ) -> (f64, f64) {
-    let mut best = (f64::NEG_INFINITY, 0.0);
+    let mut at_cuts = (f64::NEG_INFINITY, 0.0);
     let mut buffer = [Probe::default(); MAX_CUTS];
     for piece in &internal.pieces {
         for probe in Cuts::of(section, piece, &mut buffer).probes() {
-            probe.offer(&mut best);
+            probe.offer(&mut at_cuts);
         }
     }
-    // An interval is searched only if its bound could beat both the best
-    // value at any cut and the caller's floor.
+    search_between_cuts(section, internal, at_cuts, floor, &mut buffer)
+}
+
+/// The search of [`worst_stress_above`] after its first pass: `at_cuts` is
+/// the largest σ_eq at any cut of the link, with where. An interval is
+/// searched only if its bound could beat both that and `floor`.
+fn search_between_cuts(
+    section: &SectionProperties,
+    internal: &crate::internal::LinkInternal,
+    at_cuts: (f64, f64),
+    floor: f64,
+    buffer: &mut [Probe; MAX_CUTS],
+) -> (f64, f64) {
     let settled = Settled {
-        at_cuts: best.0,
+        at_cuts: at_cuts.0,
         floor,
     };
+    let mut best = at_cuts;
     for piece in &internal.pieces {
-        let cuts = Cuts::of(section, piece, &mut buffer);
+        let cuts = Cuts::of(section, piece, buffer);
         for pair in cuts.probes().windows(2) {
             refine(section, piece, &pair[0], &pair[1], &settled, &mut best);
         }
@@ -375,7 +387,7 @@ impl Probe {
         Probe {
             s,
             wrench,
-            sigma_eq: crate::stress::stresses(section, &wrench.into(), f64::INFINITY).sigma_eq,
+            sigma_eq: crate::stress::sigma_eq(section, &wrench.into()),
         }
     }
 
@@ -403,7 +415,7 @@ impl Probe {
             mv: larger(a.mv, b.mv),
             mw: larger(a.mw, b.mw),
         };
-        crate::stress::stresses(section, &magnitudes, f64::INFINITY).sigma_eq
+        crate::stress::sigma_eq(section, &magnitudes)
     }
 }
 

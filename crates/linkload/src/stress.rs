@@ -131,6 +131,39 @@ impl SectionProperties {
 /// then NaN (or INFINITY when σ_eq = 0). Non-finite forces propagate as NaN
 /// or INFINITY; nothing panics.
 pub fn stresses(props: &SectionProperties, f: &SectionForces, yield_strength: f64) -> Stresses {
+    let (axial, bending, tau) = parts(props, f);
+    let magnitude = axial + bending;
+    // The sign of N decides tension or compression only where N matters:
+    // round-off in an N that vanishes (1e-12 of the stress) reads as tension.
+    let sigma = if f.n < 0.0 && axial > 1e-12 * magnitude {
+        -magnitude
+    } else {
+        magnitude
+    };
+    let sigma_eq = (sigma * sigma + 3.0 * tau * tau).sqrt();
+    let safety = if sigma_eq == 0.0 {
+        f64::INFINITY
+    } else {
+        yield_strength / sigma_eq
+    };
+    Stresses {
+        sigma,
+        tau,
+        sigma_eq,
+        safety,
+    }
+}
+
+/// [`Stresses::sigma_eq`] alone, the same f64 as [`stresses`] gives, with
+/// less work: the search for the worst section calls it many times.
+pub fn sigma_eq(props: &SectionProperties, f: &SectionForces) -> f64 {
+    let (axial, bending, tau) = parts(props, f);
+    let magnitude = axial + bending;
+    (magnitude * magnitude + 3.0 * tau * tau).sqrt()
+}
+
+/// The axial and bending parts of |σ|max and the shear stress τ, Pa.
+fn parts(props: &SectionProperties, f: &SectionForces) -> (f64, f64, f64) {
     let axial = f.n.abs() / props.area;
     let (bending, transverse) = if props.round {
         // W_v = W_w and k_v = k_w for round sections.
@@ -146,27 +179,8 @@ pub fn stresses(props: &SectionProperties, f: &SectionForces, yield_strength: f6
             (props.shear_factor_v * f.qv.abs() + props.shear_factor_w * f.qw.abs()) / props.area,
         )
     };
-    let magnitude = axial + bending;
-    // The sign of N decides tension or compression only where N matters:
-    // round-off in an N that vanishes (1e-12 of the stress) reads as tension.
-    let sigma = if f.n < 0.0 && axial > 1e-12 * magnitude {
-        -magnitude
-    } else {
-        magnitude
-    };
     let tau = f.t.abs() / props.torsion_modulus + transverse;
-    let sigma_eq = (sigma * sigma + 3.0 * tau * tau).sqrt();
-    let safety = if sigma_eq == 0.0 {
-        f64::INFINITY
-    } else {
-        yield_strength / sigma_eq
-    };
-    Stresses {
-        sigma,
-        tau,
-        sigma_eq,
-        safety,
-    }
+    (axial, bending, tau)
 }
 
 #[cfg(test)]
