@@ -131,6 +131,9 @@ impl StrengthEnvelope {
                 let cuts = Cuts::of(section, piece, &mut buffer);
                 for probe in cuts.probes() {
                     for c in InternalComponent::ALL {
+                        if probe.extremal & (1 << c.index()) == 0 {
+                            continue;
+                        }
                         let peak = Peak {
                             value: c.of(&probe.wrench),
                             s: probe.s,
@@ -379,6 +382,9 @@ struct Probe {
     s: f64,
     wrench: crate::internal::SectionWrench,
     sigma_eq: f64,
+    /// The forces (bit k for [`InternalComponent::ALL`]`[k]`) this point is
+    /// an end or a critical point of: where their extremes are.
+    extremal: u8,
 }
 
 impl Probe {
@@ -388,6 +394,7 @@ impl Probe {
             s,
             wrench,
             sigma_eq: crate::stress::sigma_eq(section, &wrench.into()),
+            extremal: 0,
         }
     }
 
@@ -433,19 +440,23 @@ impl<'a> Cuts<'a> {
         buffer: &'a mut [Probe; MAX_CUTS],
     ) -> Cuts<'a> {
         let (a, b) = (piece.s0, piece.s1);
-        let mut at = [0.0; MAX_CUTS];
-        at[0] = a;
-        at[1] = b;
+        let every = (1u8 << InternalComponent::ALL.len()) - 1;
+        let mut at = [(0.0, 0u8); MAX_CUTS];
+        at[0] = (a, every);
+        at[1] = (b, every);
         let mut count = 2;
         for c in InternalComponent::ALL {
             for s in piece.polynomial(c).critical_points(a, b) {
-                at[count] = s;
+                at[count] = (s, 1 << c.index());
                 count += 1;
             }
         }
-        at[..count].sort_unstable_by(f64::total_cmp);
-        for (probe, &s) in buffer.iter_mut().zip(&at[..count]) {
-            *probe = Probe::at(section, piece, s);
+        at[..count].sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        for (probe, &(s, extremal)) in buffer.iter_mut().zip(&at[..count]) {
+            *probe = Probe {
+                extremal,
+                ..Probe::at(section, piece, s)
+            };
         }
         Cuts {
             probes: &buffer[..count],

@@ -84,23 +84,25 @@ pub struct Stresses {
 
 /// The section properties of one link that the stresses need, computed once
 /// from its [`Shape`] so that [`stresses`] allocates nothing and does no
-/// transcendental work (one or two square roots and a few divisions).
+/// transcendental work (one or two square roots; the moduli are kept as
+/// reciprocals, so no division either).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionProperties {
-    /// The shape's own area A, m² (never an area override).
-    pub area: f64,
-    /// Section modulus for bending about v, `W_v = I_v / (b/2)`, m³.
-    pub section_modulus_v: f64,
-    /// Section modulus for bending about w, `W_w = I_w / (h/2)`, m³.
-    pub section_modulus_w: f64,
-    /// Torsion modulus `W_t`, m³: largest torsional stress `|T| / W_t`.
-    pub torsion_modulus: f64,
-    /// Transverse shear factor for Qv: largest stress `k_v |Qv| / A`.
-    pub shear_factor_v: f64,
-    /// Transverse shear factor for Qw: largest stress `k_w |Qw| / A`.
-    pub shear_factor_w: f64,
+    /// 1/A, with A the shape's own area (never an area override), 1/m².
+    inv_area: f64,
+    /// 1/W_v, with `W_v = I_v / (b/2)` the section modulus about v, 1/m³.
+    inv_modulus_v: f64,
+    /// 1/W_w, with `W_w = I_w / (h/2)`, 1/m³.
+    inv_modulus_w: f64,
+    /// 1/W_t, with W_t the torsion modulus (largest torsional stress
+    /// `|T| / W_t`), 1/m³.
+    inv_torsion_modulus: f64,
+    /// k_v/A: largest transverse shear stress per unit Qv, 1/m².
+    shear_v: f64,
+    /// k_w/A, 1/m².
+    shear_w: f64,
     /// Circle or tube: resultant moment and resultant shear force are used.
-    pub round: bool,
+    round: bool,
 }
 
 impl SectionProperties {
@@ -111,14 +113,34 @@ impl SectionProperties {
     /// deliberately no area parameter: a model's area override changes the
     /// mass per length, not the stresses.
     pub fn new(shape: &Shape) -> Self {
+        SectionProperties::from_moduli(
+            shape.area(),
+            [
+                shape.section_modulus_v(),
+                shape.section_modulus_w(),
+                shape.torsion_modulus(),
+            ],
+            [shape.shear_factor_v(), shape.shear_factor_w()],
+            shape.is_round(),
+        )
+    }
+
+    /// Properties given directly: the area A (m²); the section moduli
+    /// `[W_v, W_w, W_t]` for bending about v and w and for torsion (m³);
+    /// the transverse shear factors `[k_v, k_w]` (largest stress `k |Q| / A`);
+    /// and whether the section is round (resultant moment and shear are then
+    /// used, with W_v and k_v).
+    pub fn from_moduli(area: f64, moduli: [f64; 3], shear_factors: [f64; 2], round: bool) -> Self {
+        let [w_v, w_w, w_t] = moduli;
+        let [k_v, k_w] = shear_factors;
         SectionProperties {
-            area: shape.area(),
-            section_modulus_v: shape.section_modulus_v(),
-            section_modulus_w: shape.section_modulus_w(),
-            torsion_modulus: shape.torsion_modulus(),
-            shear_factor_v: shape.shear_factor_v(),
-            shear_factor_w: shape.shear_factor_w(),
-            round: shape.is_round(),
+            inv_area: 1.0 / area,
+            inv_modulus_v: 1.0 / w_v,
+            inv_modulus_w: 1.0 / w_w,
+            inv_torsion_modulus: 1.0 / w_t,
+            shear_v: k_v / area,
+            shear_w: k_w / area,
+            round,
         }
     }
 }
@@ -164,22 +186,19 @@ pub fn sigma_eq(props: &SectionProperties, f: &SectionForces) -> f64 {
 
 /// The axial and bending parts of |σ|max and the shear stress τ, Pa.
 fn parts(props: &SectionProperties, f: &SectionForces) -> (f64, f64, f64) {
-    let axial = f.n.abs() / props.area;
+    let axial = f.n.abs() * props.inv_area;
     let (bending, transverse) = if props.round {
         // W_v = W_w and k_v = k_w for round sections.
         let m = (f.mv * f.mv + f.mw * f.mw).sqrt();
         let q = (f.qv * f.qv + f.qw * f.qw).sqrt();
-        (
-            m / props.section_modulus_v,
-            props.shear_factor_v * q / props.area,
-        )
+        (m * props.inv_modulus_v, props.shear_v * q)
     } else {
         (
-            f.mv.abs() / props.section_modulus_v + f.mw.abs() / props.section_modulus_w,
-            (props.shear_factor_v * f.qv.abs() + props.shear_factor_w * f.qw.abs()) / props.area,
+            f.mv.abs() * props.inv_modulus_v + f.mw.abs() * props.inv_modulus_w,
+            props.shear_v * f.qv.abs() + props.shear_w * f.qw.abs(),
         )
     };
-    let tau = f.t.abs() / props.torsion_modulus + transverse;
+    let tau = f.t.abs() * props.inv_torsion_modulus + transverse;
     (axial, bending, tau)
 }
 
@@ -222,12 +241,12 @@ mod tests {
         // Equal to round-off: an optimised build may fold the shape's
         // constants differently.
         let same = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
-        assert!(same(p.area, BOX.area()));
-        assert!(same(p.section_modulus_v, BOX.section_modulus_v()));
-        assert!(same(p.section_modulus_w, BOX.section_modulus_w()));
-        assert!(same(p.torsion_modulus, BOX.torsion_modulus()));
-        assert!(same(p.shear_factor_v, BOX.shear_factor_v()));
-        assert!(same(p.shear_factor_w, BOX.shear_factor_w()));
+        assert!(same(1.0 / p.inv_area, BOX.area()));
+        assert!(same(1.0 / p.inv_modulus_v, BOX.section_modulus_v()));
+        assert!(same(1.0 / p.inv_modulus_w, BOX.section_modulus_w()));
+        assert!(same(1.0 / p.inv_torsion_modulus, BOX.torsion_modulus()));
+        assert!(same(p.shear_v * BOX.area(), BOX.shear_factor_v()));
+        assert!(same(p.shear_w * BOX.area(), BOX.shear_factor_w()));
         assert!(!p.round);
         assert!(SectionProperties::new(&TUBE).round);
     }

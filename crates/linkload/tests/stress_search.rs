@@ -576,7 +576,7 @@ fn torque_falling_and_moment_rising_peak_at_the_end_of_the_larger() {
     // τ = 1e6 (1 − s), σ = 2e6 s, σ_eq² = 4e12 s² + 3e12 (1 − s)² is
     // convex, √3e6 = 1.732e6 Pa at s = 0 and 2e6 Pa at s = 1.
     let section = SectionProperties::new(&RECT);
-    let (wt, w) = (section.torsion_modulus, RECT_W_W);
+    let (wt, w) = (RECT.torsion_modulus(), RECT_W_W);
     let internal = one_piece(piece(
         0.0,
         1.0,
@@ -653,15 +653,7 @@ fn a_tie_between_a_piece_end_and_an_inner_point_keeps_the_smaller_s() {
     // critical point inside, so s = 0.5 lies inside the search's only
     // interval. "Ties keep the smallest s" (worst_stress's documentation):
     // 0.5.
-    let unit = SectionProperties {
-        area: 1.0,
-        section_modulus_v: 1.0,
-        section_modulus_w: 1.0,
-        torsion_modulus: 1.0,
-        shear_factor_v: 1.0,
-        shear_factor_w: 1.0,
-        round: false,
-    };
+    let unit = SectionProperties::from_moduli(1.0, [1.0; 3], [1.0; 2], false);
     let internal = one_piece(piece(
         0.0,
         1.0,
@@ -695,7 +687,7 @@ fn of_two_peaks_between_the_same_cuts_the_higher_is_found() {
     // search that keeps every interval whose bound beats the best value
     // found cannot miss it.
     let section = SectionProperties::new(&RECT);
-    let (a, wv, ww) = (RECT_AREA, section.section_modulus_v, RECT_W_W);
+    let (a, wv, ww) = (RECT_AREA, RECT.section_modulus_v(), RECT_W_W);
     let (s1, s2, delta) = (0.25, 0.6875, 0.008);
     let beta = 2.0 / (s2 - s1);
     let z = (s1 + s2) / 2.0 - delta / 2.0;
