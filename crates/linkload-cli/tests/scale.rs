@@ -229,6 +229,9 @@ fn summary_only_writes_the_full_runs_summary_and_nothing_else() {
     let (_, internal) = read_csv(&full.join("internal.csv"));
     let sampled_safety = internal.iter().map(|r| r[14]).fold(f64::INFINITY, f64::min);
     let exact = number(&summary["min_safety"]["value"]);
+    // The summary's worst is the maximum of σ_eq along the links, so its
+    // safety factor is at most a sampled row's, up to the search's proof
+    // margin (STRESS_TOLERANCE, 1e-13 relative) and round-off.
     assert!(
         exact <= sampled_safety * (1.0 + 1e-12),
         "{exact} above the rows' {sampled_safety}"

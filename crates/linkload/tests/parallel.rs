@@ -29,14 +29,12 @@ fn fingerprint(sample: &Sample<'_>) -> Vec<u64> {
 }
 
 fn model(arm: &RandomArm, steps: usize) -> Model {
-    let last = arm.robot.dof();
     let robot = arm
         .robot
         .clone()
         .with_point_mass(1, PointMass::new("drive", 2.5, Vec3::new(0.05, -0.02, 0.1)))
         .and_then(|r| r.with_payload(Some(PointMass::new("part", 1.5, Vec3::new(0.0, 0.0, 0.04)))))
         .expect("valid masses");
-    assert!(last >= 1);
     Model::new(
         robot,
         arm.motion.clone(),

@@ -32,7 +32,7 @@
 
 mod common;
 
-use common::{dh, evaluate, link, random_arm, seeded};
+use common::{dh, evaluate, link, random_arm, seeded, shape};
 use linkload::internal::{LinkInternal, Piece, SectionWrench};
 use linkload::strength::{Peak, STRESS_TOLERANCE, StrengthEnvelope, safety_factor, worst_stress};
 use linkload::stress::{SectionProperties, stresses};
@@ -324,19 +324,6 @@ fn with_masses(robot: &Robot, masses: &Masses) -> Robot {
             .expect("valid mass");
     }
     robot
-}
-
-fn shape() -> impl Strategy<Value = Shape> {
-    prop_oneof![
-        (0.02..0.2f64, 0.02..0.2f64).prop_map(|(h, b)| Shape::Rectangle { h, b }),
-        (0.04..0.2f64, 0.04..0.2f64, 0.1..0.45f64).prop_map(|(h, b, f)| Shape::HollowRectangle {
-            h,
-            b,
-            t: f * h.min(b)
-        }),
-        (0.02..0.2f64).prop_map(|d| Shape::Circle { d }),
-        (0.02..0.2f64, 0.05..0.45f64).prop_map(|(d, f)| Shape::Tube { d, t: f * d }),
-    ]
 }
 
 /// Coefficients of one internal force of degree `degree`: zero, or random

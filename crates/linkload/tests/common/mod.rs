@@ -117,7 +117,8 @@ fn point() -> impl Strategy<Value = Vec3> {
     (-0.6..0.6f64, -0.6..0.6f64, -0.6..0.6f64).prop_map(|(x, y, z)| Vec3::new(x, y, z))
 }
 
-fn shape() -> impl Strategy<Value = Shape> {
+/// Any section shape, with sizes of a real arm.
+pub fn shape() -> impl Strategy<Value = Shape> {
     prop_oneof![
         (0.02..0.2f64, 0.02..0.2f64).prop_map(|(h, b)| Shape::Rectangle { h, b }),
         (0.04..0.2f64, 0.04..0.2f64, 0.1..0.45f64).prop_map(|(h, b, f)| Shape::HollowRectangle {
