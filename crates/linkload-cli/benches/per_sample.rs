@@ -1,10 +1,18 @@
 //! Cost of one sample of the cycle, on the UR5 example and the paper's arm:
-//! effort-only inverse dynamics (the work of an RNEA) and the full
-//! per-sample analysis (kinematics, distributed loads, internal forces,
-//! joint reactions, stresses and the along-link extremes of every link).
 //!
-//! Run by hand: `cargo bench -p linkload-cli --bench per_sample`. Inputs are
-//! seeded; everything but the call is built outside the timed closure.
+//! - `ur5/efforts`: effort-only inverse dynamics (the work of an RNEA), at
+//!   seeded random states;
+//! - `*/evaluate`: motion laws, kinematics, distributed loads, internal
+//!   forces and joint reactions, at seeded random instants;
+//! - `*/full_sample`: one sample as a run does it, the example's positions
+//!   in order with the strength envelope (exact internal-force extremes,
+//!   worst σ_eq, safety factor) starting empty at each cycle's start;
+//! - `*/full_sample_unpruned`: `evaluate` plus the exact worst σ_eq of every
+//!   link at every sample, with nothing skipped.
+//!
+//! Run by hand: `cargo bench -p linkload-cli --bench per_sample`, or
+//! `scripts/bench-vs-pinocchio.sh` for the ratios to Pinocchio. Everything
+//! but the call is built outside the timed closure.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use linkload::Model;
