@@ -309,7 +309,6 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
         ..
     } = ws;
     let n = robot.dof();
-    let gravity = robot.gravity();
     // What lies beyond the end of the current link: force and moment about
     // `carry_point`, all in the base frame.
     let mut carry_force = Vec3::zeros();
@@ -329,11 +328,13 @@ pub fn internal_forces(robot: &Robot, ws: &mut Workspace) {
         let s_end = frame.to_local(&carry_force);
         let m_end = frame.to_local(&(carry_moment + (carry_point - end_base).cross(&carry_force)));
 
-        // Loads of the concentrated masses.
-        let omega = frame.to_local(&frame.omega_base);
-        let epsilon = frame.to_local(&frame.epsilon_base);
-        let accel = frame.to_local(&frame.accel_base);
-        let g_local = frame.to_local(&gravity);
+        // Loads of the concentrated masses, from the frame's motion in frame i.
+        let (omega, epsilon, accel, g_local) = (
+            loads.omega_local,
+            loads.epsilon_local,
+            loads.accel_local,
+            loads.gravity_local,
+        );
         assert_eq!(
             buffers.mass_loads[i].len(),
             robot.all_masses(i).count(),

@@ -28,6 +28,15 @@ pub struct LinkLoads {
     pub moment_local: Vec3,
     /// `(M_u, M_v, M_w)`, N·m/m.
     pub moment_axes: Vec3,
+    /// The frame's motion the loads come from, in frame i: angular velocity
+    /// ω, rad/s.
+    pub omega_local: Vec3,
+    /// Angular acceleration ε in frame i, rad/s².
+    pub epsilon_local: Vec3,
+    /// Acceleration of the frame's origin in frame i, m/s².
+    pub accel_local: Vec3,
+    /// Gravity in frame i, m/s².
+    pub gravity_local: Vec3,
 }
 
 impl LinkLoads {
@@ -79,6 +88,10 @@ pub fn link_loads(robot: &Robot, ws: &Workspace, i: usize) -> LinkLoads {
         force_slope_axes: props.axes.components(&force_slope_local),
         moment_local,
         moment_axes: props.axes.components(&moment_local),
+        omega_local: omega,
+        epsilon_local: epsilon,
+        accel_local: accel,
+        gravity_local: gravity,
     }
 }
 
