@@ -153,20 +153,17 @@ impl StrengthEnvelope {
             // Nothing here can beat the worst stress of the cycle so far: no
             // search (which instants are searched does not change the result).
             let floor = link.sigma_eq.value;
-            let settled = Settled {
-                at_cuts: at_cuts.0,
-                floor,
-            };
-            if at_cuts.0 <= floor && settled.rules_out(between) {
+            let settled = Settled::new(at_cuts.0, floor);
+            if settled.below_floor(at_cuts.0) && settled.rules_out(between) {
                 continue;
             }
             // The largest value at a cut is proved the maximum, as
             // `worst_stress_above` would find it; otherwise search.
-            let (sigma_eq, s) = if settled.rules_out(between) {
+            let (sigma_eq, s) = root(if settled.rules_out(between) {
                 at_cuts
             } else {
                 search_between_cuts(section, internal, at_cuts, floor, &mut buffer)
-            };
+            });
             if sigma_eq > link.sigma_eq.value {
                 link.sigma_eq = Peak {
                     value: sigma_eq,
@@ -326,12 +323,32 @@ pub fn worst_stress_above(
             probe.offer(&mut at_cuts);
         }
     }
-    search_between_cuts(section, internal, at_cuts, floor, &mut buffer)
+    root(search_between_cuts(
+        section,
+        internal,
+        at_cuts,
+        floor,
+        &mut buffer,
+    ))
+}
+
+/// (σ_eq, s) from (σ_eq², s): the search compares squares, which orders
+/// them as their roots do and saves a square root per point.
+fn root((squared, s): (f64, f64)) -> (f64, f64) {
+    (
+        if squared >= 0.0 {
+            squared.sqrt()
+        } else {
+            squared
+        },
+        s,
+    )
 }
 
 /// The search of [`worst_stress_above`] after its first pass: `at_cuts` is
-/// the largest σ_eq at any cut of the link, with where. An interval is
-/// searched only if its bound could beat both that and `floor`.
+/// the largest σ_eq² at any cut of the link (Pa²), with where. An interval
+/// is searched only if its bound could beat both that and `floor` (Pa).
+/// Returns the largest σ_eq² found and where.
 fn search_between_cuts(
     section: &SectionProperties,
     internal: &crate::internal::LinkInternal,
@@ -339,10 +356,7 @@ fn search_between_cuts(
     floor: f64,
     buffer: &mut [Probe; MAX_CUTS],
 ) -> (f64, f64) {
-    let settled = Settled {
-        at_cuts: at_cuts.0,
-        floor,
-    };
+    let settled = Settled::new(at_cuts.0, floor);
     let mut best = at_cuts;
     for piece in &internal.pieces {
         let cuts = Cuts::of(section, piece, buffer);
@@ -358,16 +372,38 @@ fn search_between_cuts(
 /// a cut, or below the caller's floor by more than that tolerance (a bound
 /// computed in floating point can fall short of a value inside by a few
 /// ulps, and a floor must never decide what a search without it finds).
+/// Squares throughout: σ_eq² of the cuts and of the bounds, Pa².
 #[derive(Debug, Clone, Copy)]
 struct Settled {
     at_cuts: f64,
     floor: f64,
 }
 
+/// The tolerance on σ_eq, for its square.
+const SQUARED_MARGIN: f64 = (1.0 + STRESS_TOLERANCE) * (1.0 + STRESS_TOLERANCE);
+
 impl Settled {
+    /// From the largest σ_eq² at a cut (Pa²) and the floor on σ_eq (Pa).
+    fn new(at_cuts: f64, floor: f64) -> Settled {
+        Settled {
+            at_cuts,
+            floor: if floor >= 0.0 {
+                floor * floor
+            } else {
+                f64::NEG_INFINITY
+            },
+        }
+    }
+
+    /// Whether a value whose square is `squared` is below the floor by more
+    /// than the tolerance.
+    fn below_floor(&self, squared: f64) -> bool {
+        squared * SQUARED_MARGIN <= self.floor
+    }
+
+    /// Whether searching below a bound of σ_eq² `bound` cannot change the result.
     fn rules_out(&self, bound: f64) -> bool {
-        bound <= self.at_cuts * (1.0 + STRESS_TOLERANCE)
-            || bound * (1.0 + STRESS_TOLERANCE) <= self.floor
+        bound <= self.at_cuts * SQUARED_MARGIN || self.below_floor(bound)
     }
 }
 
@@ -376,12 +412,12 @@ impl Settled {
 const MAX_CUTS: usize = 2 + 2 * 6;
 
 /// One evaluated point of a piece: its arclength (m), the internal forces
-/// there and σ_eq (Pa).
+/// there and σ_eq² (Pa²).
 #[derive(Debug, Clone, Copy, Default)]
 struct Probe {
     s: f64,
     wrench: crate::internal::SectionWrench,
-    sigma_eq: f64,
+    squared: f64,
     /// The forces (bit k for [`InternalComponent::ALL`]`[k]`) this point is
     /// an end or a critical point of: where their extremes are.
     extremal: u8,
@@ -393,21 +429,21 @@ impl Probe {
         Probe {
             s,
             wrench,
-            sigma_eq: crate::stress::sigma_eq(section, &wrench.into()),
+            squared: crate::stress::sigma_eq_squared(section, &wrench.into()),
             extremal: 0,
         }
     }
 
-    /// Raises `best` (σ_eq, s) to this probe's; of equal values the one
+    /// Raises `best` (σ_eq², s) to this probe's; of equal values the one
     /// with the smaller s is kept.
     fn offer(&self, best: &mut (f64, f64)) {
-        if self.sigma_eq > best.0 || (self.sigma_eq == best.0 && self.s < best.1) {
-            *best = (self.sigma_eq, self.s);
+        if self.squared > best.0 || (self.squared == best.0 && self.s < best.1) {
+            *best = (self.squared, self.s);
         }
     }
 
-    /// σ_eq of the larger magnitudes of `self`'s and `other`'s forces: a
-    /// bound of σ_eq between them when every force is monotone there.
+    /// σ_eq² of the larger magnitudes of `self`'s and `other`'s forces: a
+    /// bound of σ_eq² between them when every force is monotone there.
     fn bound(&self, other: &Probe, section: &SectionProperties) -> f64 {
         let (a, b) = (
             SectionForces::from(self.wrench),
@@ -422,7 +458,7 @@ impl Probe {
             mv: larger(a.mv, b.mv),
             mw: larger(a.mw, b.mw),
         };
-        crate::stress::sigma_eq(section, &magnitudes)
+        crate::stress::sigma_eq_squared(section, &magnitudes)
     }
 }
 
@@ -508,8 +544,8 @@ fn refine(
         let neighbour = |j: Option<usize>| j.and_then(|j| scan.get(j));
         let (before, after) = (neighbour(k.checked_sub(1)), neighbour(Some(k + 1)));
         let here = &scan[k];
-        let peak = before.is_none_or(|p| here.sigma_eq >= p.sigma_eq)
-            && after.is_none_or(|p| here.sigma_eq >= p.sigma_eq);
+        let peak = before.is_none_or(|p| here.squared >= p.squared)
+            && after.is_none_or(|p| here.squared >= p.squared);
         let bracket = [before, after]
             .into_iter()
             .flatten()
@@ -549,10 +585,10 @@ fn brent(
     let mut sigma = |s: f64| {
         let probe = Probe::at(section, piece, s);
         probe.offer(best);
-        probe.sigma_eq
+        probe.squared
     };
     // x: best so far; w: second best; v: the previous w.
-    let (mut x, mut fx) = (start.s, start.sigma_eq);
+    let (mut x, mut fx) = (start.s, start.squared);
     let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
     let (mut step, mut previous_step) = (0.0f64, 0.0f64);
     for _ in 0..100 {

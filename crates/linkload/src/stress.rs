@@ -179,9 +179,14 @@ pub fn stresses(props: &SectionProperties, f: &SectionForces, yield_strength: f6
 /// [`Stresses::sigma_eq`] alone, the same f64 as [`stresses`] gives, with
 /// less work: the search for the worst section calls it many times.
 pub fn sigma_eq(props: &SectionProperties, f: &SectionForces) -> f64 {
+    sigma_eq_squared(props, f).sqrt()
+}
+
+/// σ_eq², Pa²: its square root is [`sigma_eq`], bit for bit.
+pub fn sigma_eq_squared(props: &SectionProperties, f: &SectionForces) -> f64 {
     let (axial, bending, tau) = parts(props, f);
     let magnitude = axial + bending;
-    (magnitude * magnitude + 3.0 * tau * tau).sqrt()
+    magnitude * magnitude + 3.0 * tau * tau
 }
 
 /// The axial and bending parts of |σ|max and the shear stress τ, Pa.
