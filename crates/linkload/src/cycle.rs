@@ -384,7 +384,7 @@ where
         let done: Vec<Result<(Part, B), CycleError<E>>> = (first..last)
             .into_par_iter()
             .map(|b| {
-                let range = b * block..((b + 1) * block).min(positions);
+                let range = block_range(b, block, positions);
                 let mut buffer = new_block();
                 let part = run_part(model, range, &stiffness, |sample| {
                     on_sample(&mut buffer, sample)
@@ -425,7 +425,7 @@ pub fn summarize_cycle(
     let total = (0..positions.div_ceil(block))
         .into_par_iter()
         .map(|b| {
-            let range = b * block..((b + 1) * block).min(positions);
+            let range = block_range(b, block, positions);
             run_part(model, range, &stiffness, |_| Ok(()))
         })
         .reduce(
@@ -437,6 +437,12 @@ pub fn summarize_cycle(
             },
         )?;
     Ok(total.into_summary(model, stiffness.map(|_| ())))
+}
+
+/// Positions of block `b` (from 0) of `block` positions each, the last one
+/// cut at `positions`.
+fn block_range(b: usize, block: usize, positions: usize) -> std::ops::Range<usize> {
+    b * block..((b + 1) * block).min(positions)
 }
 
 /// The extremes of a run of consecutive positions.

@@ -130,6 +130,7 @@ impl StrengthEnvelope {
             for piece in &internal.pieces {
                 let cuts = Cuts::of(section, piece, &mut buffer);
                 for probe in cuts.probes() {
+                    probe.offer(&mut at_cuts);
                     for c in InternalComponent::ALL {
                         if probe.extremal & (1 << c.index()) == 0 {
                             continue;
@@ -144,9 +145,6 @@ impl StrengthEnvelope {
                         range.offer_min(peak);
                         range.offer_max(peak);
                     }
-                }
-                for probe in cuts.probes() {
-                    probe.offer(&mut at_cuts);
                 }
                 between = between.max(cuts.bound_between(section));
             }

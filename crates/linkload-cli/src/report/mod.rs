@@ -58,7 +58,7 @@ impl Snapshot {
 }
 
 /// The steps a [`Recording`] keeps.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct RecordingPlan {
     stride: usize,
     last_step: usize,
@@ -78,9 +78,7 @@ impl RecordingPlan {
 pub struct Recording {
     /// Recorded positions, in step order.
     pub snapshots: Vec<Snapshot>,
-    stride: usize,
-    last_step: usize,
-    keep_step: Option<usize>,
+    plan: RecordingPlan,
 }
 
 /// Every how many steps a position is kept so that at most `limit` of the
@@ -95,16 +93,18 @@ impl Recording {
         let positions = model.cycle().positions();
         Recording {
             snapshots: Vec::new(),
-            stride: stride(positions, MAX_HEATMAP_ROWS),
-            last_step: model.cycle().steps,
-            keep_step: None,
+            plan: RecordingPlan {
+                stride: stride(positions, MAX_HEATMAP_ROWS),
+                last_step: model.cycle().steps,
+                keep_step: None,
+            },
         }
     }
 
     /// The same, also keeping step `step` whatever the stride (the instant
     /// of the static figures).
     pub fn keeping(mut self, step: usize) -> Recording {
-        self.keep_step = Some(step);
+        self.plan.keep_step = Some(step);
         self
     }
 
@@ -118,11 +118,7 @@ impl Recording {
     /// Which steps this recording keeps, as a small value that threads can
     /// share while the recording itself waits for their snapshots.
     pub fn plan(&self) -> RecordingPlan {
-        RecordingPlan {
-            stride: self.stride,
-            last_step: self.last_step,
-            keep_step: self.keep_step,
-        }
+        self.plan
     }
 
     /// Adds a snapshot taken by [`Snapshot::of`] for a step the plan keeps;
@@ -134,6 +130,6 @@ impl Recording {
 
     /// Every how many steps the recording kept a position.
     pub fn stride(&self) -> usize {
-        self.stride
+        self.plan.stride
     }
 }
